@@ -8,6 +8,7 @@ add_library(ctvsim_engine STATIC
   added_mass_split.cpp
   static_equilibrium.cpp
   model.cpp
+  radiation_cache.cpp
   simulation.cpp
   run_signals.cpp
   run.cpp

@@ -11,6 +11,7 @@
 
 #include "engine/added_mass_split.hpp"
 #include "engine/model_data.hpp"
+#include "engine/radiation_cache.hpp"
 #include "engine/static_equilibrium.hpp"
 #include "physics/hydro/drift.hpp"
 #include "physics/hydro/excitation.hpp"
@@ -176,7 +177,7 @@ bool is_calm(const SeaStateSpec& sea_state) {
   return sea_state.regular ? sea_state.height_m == 0.0 : sea_state.hs_m == 0.0;
 }
 
-Model build_model(const CaseInputs& inputs) {
+Model build_model(const CaseInputs& inputs, RadiationCache* radiation_cache) {
   validate_inputs(inputs);
   auto data = std::make_shared<ModelData>();
   ModelData& m = *data;
@@ -220,10 +221,26 @@ Model build_model(const CaseInputs& inputs) {
   m.p_OG_B_m = vessel.mass.cog_B_m;
   m.M_rb_O = hydro::rigid_body_mass_matrix(vessel.mass.mass_kg, vessel.mass.cog_B_m, vessel.mass.inertia_G_kg_m2);
   hydro::RadiationData radiation = hydro::radiation_data(body);
-  hydro::RetardationOptions k_options;
-  k_options.dt_s = sim.dt_s;
-  k_options.memory_s = sim.memory_s;
-  const hydro::RetardationFunctions K = hydro::retardation_functions(radiation, k_options);
+  const RadiationKey radiation_key{prefix, vessel.hydro.body_index, inputs.site.water_density_kg_m3, sim.dt_s,
+                                   sim.memory_s, sim.radiation == RadiationMethod::state_space};
+  // The retardation functions and their time-domain model (the slow part: shared through the cache).
+  const auto make_radiation = [&] {
+    RadiationModel r;
+    hydro::RetardationOptions k_options;
+    k_options.dt_s = sim.dt_s;
+    k_options.memory_s = sim.memory_s;
+    r.K = hydro::retardation_functions(radiation, k_options);
+    if (radiation_key.state_space) {
+      r.state_space = hydro::discretise(hydro::fit_state_space(r.K, hydro::StateSpaceFitOptions{}), sim.dt_s);
+    } else {
+      r.convolution = hydro::make_convolution(r.K);
+    }
+    return r;
+  };
+  const std::shared_ptr<const RadiationModel> radiation_model =
+      radiation_cache != nullptr ? radiation_cache->get(radiation_key, make_radiation)
+                                 : std::make_shared<const RadiationModel>(make_radiation());
+  const hydro::RetardationFunctions& K = radiation_model->K;
   if (body.added_mass_inf) {
     m.A_inf_O = *body.added_mass_inf;
   } else {
@@ -248,12 +265,8 @@ Model build_model(const CaseInputs& inputs) {
     m.extra_damping.linear[i] = vessel.damping.linear[static_cast<std::size_t>(i)];
     m.extra_damping.quadratic[i] = vessel.damping.quadratic[static_cast<std::size_t>(i)];
   }
-  if (sim.radiation == RadiationMethod::state_space) {
-    const hydro::StateSpaceFit fit = hydro::fit_state_space(K, hydro::StateSpaceFitOptions{});
-    m.state_space = hydro::discretise(fit, sim.dt_s);
-  } else {
-    m.convolution = hydro::make_convolution(K);
-  }
+  m.state_space = radiation_model->state_space;
+  m.convolution = radiation_model->convolution;
 
   // Propulsion, fender, landing.
   const double thrust_N = inputs.operation.thrust_fraction * vessel.propulsion.bollard_pull_N;

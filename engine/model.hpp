@@ -72,12 +72,16 @@ class Model {
 // True for calm water: a regular sea of zero height or an irregular one of zero Hs.
 bool is_calm(const SeaStateSpec& sea_state);
 
+class RadiationCache;
+
 // Builds the model of one case: reads the hydrodynamic database(s), builds the radiation model,
 // discretises the sea, interpolates the excitation onto the wave components, splits the added mass,
 // solves the static equilibrium.
 // @throws std::invalid_argument / std::runtime_error with a message naming the input and the allowed
 // range for invalid physics (bad mass properties, fender that misses the tubes, an added-mass split
-// whose lag iteration would be unstable, a database that lacks a free DOF, ...).
-Model build_model(const CaseInputs& inputs);
+// whose lag iteration would be unstable, a database that lacks a free DOF, ...). RADIATION_CACHE,
+// when given, shares the radiation model between the cases of one vessel (the same numbers as
+// without it, made once).
+Model build_model(const CaseInputs& inputs, RadiationCache* radiation_cache = nullptr);
 
 }  // namespace ctvsim::engine

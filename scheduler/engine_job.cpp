@@ -10,6 +10,7 @@
 #include <tbb/task_arena.h>
 
 #include "engine/ode_runtime.hpp"
+#include "engine/radiation_cache.hpp"
 #include "engine/run.hpp"
 
 namespace ctvsim::scheduler {
@@ -54,6 +55,8 @@ CaseModels::CaseModels(const Campaign& campaign, const std::vector<std::size_t>&
   // Each case's build error, by position in CASES (empty = built).
   std::vector<std::string> errors(cases.size());
   const int workers = threads > 0 ? threads : tbb::info::default_concurrency();
+  // The cases of a vessel share its radiation fit (the slow part of a build): made once here.
+  engine::RadiationCache radiation_cache;
   tbb::task_arena arena(workers);
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, cases.size(), [&](std::size_t i) {
@@ -61,7 +64,7 @@ CaseModels::CaseModels(const Campaign& campaign, const std::vector<std::size_t>&
       const int sea_state = static_cast<int>(c / headings);
       const int heading = static_cast<int>(c % headings);
       try {
-        models_[c].emplace(engine::build_model(case_inputs(campaign_, sea_state, heading)));
+        models_[c].emplace(engine::build_model(case_inputs(campaign_, sea_state, heading), &radiation_cache));
       } catch (const std::exception& e) {
         errors[i] = describe_case(campaign_, c) + ": " + e.what();
       }
