@@ -28,8 +28,9 @@ constexpr double kMaxDisplacement_m = 1000.0;
 // travel in one step at any speed the runs reach (1 m/s at dt 0.01 s is 1 cm).
 constexpr double kRigidContactMargin_m = 0.05;
 
-// The ODE world of MODEL with O at P_WO and orientation R_WB.
-std::unique_ptr<OdeWorld> make_world(const ModelData& model, const Eigen::Vector3d& p_WO_W, const Eigen::Matrix3d& R_WB) {
+}  // namespace
+
+OdeWorldSpec ode_world_spec(const ModelData& model, const Eigen::Vector3d& p_WO_W, const Eigen::Matrix3d& R_WB) {
   OdeWorldSpec spec;
   spec.mass_kg = model.split.ode_mass_kg;
   spec.inertia_G_B_kg_m2 = model.split.ode_inertia_G_kg_m2;
@@ -43,11 +44,8 @@ std::unique_ptr<OdeWorld> make_world(const ModelData& model, const Eigen::Vector
   for (std::size_t i = 0; i < 6; ++i) {
     spec.locked[i] = !model.free[i];
   }
-  return std::make_unique<OdeWorld>(spec);
+  return spec;
 }
-
-
-}  // namespace
 
 Simulation::Simulation(const Model& model, const JobKey& key)
     : model_(model.data()), velocity_O_(Eigen::VectorXd::Zero(6)), radiation_force_(Eigen::VectorXd::Zero(6)) {
@@ -76,7 +74,8 @@ Simulation::Simulation(const Model& model, const JobKey& key)
   }
 
   const auto& xi = model_.equilibrium.xi;
-  world_ = make_world(model_, model_.equilibrium.p_WO_W_m, rotation_from_euler(xi[3], xi[4], xi[5]));
+  world_ = std::make_unique<OdeWorld>(
+      ode_world_spec(model_, model_.equilibrium.p_WO_W_m, rotation_from_euler(xi[3], xi[4], xi[5])));
   fender_ = std::make_unique<FenderContact>(model_.friction, model_.compliant, model_.lateral_friction, model_.dt_s,
                                             world_->tube_count());
   if (model_.state_space) {
@@ -99,7 +98,8 @@ void Simulation::displace(const Vector6d& dxi) {
   }
   const auto& xi = model_.equilibrium.xi;
   const Eigen::Vector3d p = model_.equilibrium.p_WO_W_m + dxi.head<3>();
-  world_ = make_world(model_, p, rotation_from_euler(xi[3] + dxi[3], xi[4] + dxi[4], xi[5] + dxi[5]));
+  world_ = std::make_unique<OdeWorld>(
+      ode_world_spec(model_, p, rotation_from_euler(xi[3] + dxi[3], xi[4] + dxi[4], xi[5] + dxi[5])));
 }
 
 Vector6d Simulation::displacement() const {

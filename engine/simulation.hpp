@@ -35,6 +35,10 @@ struct StepLoads {
   }
 };
 
+// The ODE world of MODEL with O at P_WO_W (m) and orientation R_WB: its body, fender, tubes (with
+// the rigid fender's speculative-contact margin) and the locks of the locked DOFs.
+OdeWorldSpec ode_world_spec(const ModelData& model, const Eigen::Vector3d& p_WO_W, const Eigen::Matrix3d& R_WB);
+
 // One run in progress.
 class Simulation {
  public:
