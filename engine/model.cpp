@@ -134,9 +134,15 @@ void build_wave_transfers(const CaseInputs& inputs, const hydro::BodyHydro& body
   try {
     X = hydro::excitation_coefficients(body, omega, beta, x_options);
   } catch (const std::out_of_range& e) {
+    // The advice depends on what left the database: the components' frequencies or their headings.
+    const bool frequencies_inside = !body.omega_rad_s.empty() && d.omega_rad_s.minCoeff() >= body.omega_rad_s.front() &&
+                                    d.omega_rad_s.maxCoeff() <= body.omega_rad_s.back();
+    const std::string advice = frequencies_inside
+                                   ? "compute the database at the missing headings (or narrow the spreading)"
+                                   : "raise waves.energy_cut or extend the database's periods";
     throw std::invalid_argument("model: the sea state's wave components (" + std::to_string(d.omega_rad_s.minCoeff()) +
                                 " .. " + std::to_string(d.omega_rad_s.maxCoeff()) + " rad/s) leave the database " +
-                                body.source + ": " + e.what() + "; raise waves.energy_cut or extend the database");
+                                body.source + ": " + e.what() + "; " + advice);
   }
   // The database's phases refer to its origin, at O's horizontal position less the body offset.
   const Eigen::Vector3d offset = body.geometry ? body.geometry->position_m : Eigen::Vector3d::Zero();
