@@ -114,7 +114,7 @@ std::string figure_tables(const ReportSummary& summary) {
 // The operability table: period groups as rows, headings as columns.
 std::string operability_html(const OperabilityTable& table) {
   std::string out = "<h2>Operability</h2>\n<p>Largest wave height [m] at which every criterion passes (and every "
-                    "smaller height tested too); &ldquo;none&rdquo;: the smallest height tested fails.</p>\n<table>\n"
+                    "smaller height tested too), and the criterion that fails at the next height; &ldquo;none&rdquo;: the smallest height tested fails.</p>\n<table>\n"
                     "<tr><th>sea states</th><th>heights tested [m]</th>";
   for (double h : table.headings_deg) {
     out += fmt::format("<th>{:g} deg</th>", h);
@@ -126,8 +126,10 @@ std::string operability_html(const OperabilityTable& table) {
       heights += (heights.empty() ? "" : ", ") + fmt::format("{:g}", h);
     }
     out += fmt::format("<tr><td class=\"text\">{}</td><td class=\"text\">{}</td>", html_escape(row.label), heights);
-    for (const std::optional<double>& limit : row.limit_m) {
-      out += limit ? fmt::format("<td class=\"pass\">{:g}</td>", *limit) : std::string("<td class=\"fail\">none</td>");
+    for (std::size_t i = 0; i < row.limit_m.size(); ++i) {
+      const std::string by = row.limited_by[i].empty() ? "" : "<br><small>" + html_escape(row.limited_by[i]) + "</small>";
+      out += row.limit_m[i] ? fmt::format("<td class=\"pass\">{:g}{}</td>", *row.limit_m[i], by)
+                            : fmt::format("<td class=\"fail\">none{}</td>", by);
     }
     out += "</tr>\n";
   }

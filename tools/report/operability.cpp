@@ -2,13 +2,16 @@
 #include "tools/report/operability.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <set>
 #include <tuple>
 
 #include <fmt/format.h>
 
+#include "tools/report/criteria_catalogue.hpp"
 #include "tools/report/line_plot.hpp"
 
 namespace ctvsim::report {
@@ -36,6 +39,29 @@ std::string group_label(const GroupKey& key) {
 // The sea state's height: Hs, or H for regular waves.
 double height_of(const engine::SeaStateSpec& sea) { return sea.regular ? sea.height_m : sea.hs_m; }
 
+// The criterion's name in one word, from its label ("Lateral Gamma_l" -> "lateral").
+std::string criterion_word(const std::string& key) {
+  for (const Quantity& q : criteria_quantities()) {
+    if (key == q.key) {
+      std::string word(q.label, std::strcspn(q.label, " "));
+      std::transform(word.begin(), word.end(), word.begin(), [](unsigned char ch) { return std::tolower(ch); });
+      return word;
+    }
+  }
+  return key;
+}
+
+// The criteria of case C that fail, joined by " + " (empty when every criterion passes).
+std::string failing_criteria(const CaseSummary& c) {
+  std::string names;
+  for (const QuantitySummary& q : c.criteria) {
+    if (!q.pass) {
+      names += (names.empty() ? "" : " + ") + criterion_word(q.key);
+    }
+  }
+  return names;
+}
+
 }  // namespace
 
 bool has_operability(const ReportSummary& summary) {
@@ -49,11 +75,12 @@ bool has_operability(const ReportSummary& summary) {
 OperabilityTable operability_table(const ReportSummary& summary) {
   OperabilityTable table;
   std::set<double> headings;
-  // group -> heading -> height -> passes every criterion
-  std::map<GroupKey, std::map<double, std::map<double, bool>>> outcomes;
+  // group -> heading -> height -> the failing criteria (empty: passes every criterion)
+  std::map<GroupKey, std::map<double, std::map<double, std::string>>> outcomes;
   for (const CaseSummary& c : summary.cases) {
     headings.insert(c.case_info.heading_deg);
-    outcomes[group_of(c.case_info.sea_state)][c.case_info.heading_deg][height_of(c.case_info.sea_state)] = c.passes_all();
+    outcomes[group_of(c.case_info.sea_state)][c.case_info.heading_deg][height_of(c.case_info.sea_state)] =
+        failing_criteria(c);
   }
   table.headings_deg.assign(headings.begin(), headings.end());
   for (const auto& [key, per_heading] : outcomes) {
@@ -61,16 +88,19 @@ OperabilityTable operability_table(const ReportSummary& summary) {
     row.label = group_label(key);
     for (double h : table.headings_deg) {
       std::optional<double> limit;
+      std::string limited_by;
       const auto found = per_heading.find(h);
       if (found != per_heading.end()) {
-        for (const auto& [height, passes] : found->second) {  // ascending heights
-          if (!passes) {
+        for (const auto& [height, failing] : found->second) {  // ascending heights
+          if (!failing.empty()) {
+            limited_by = failing;
             break;
           }
           limit = height;
         }
       }
       row.limit_m.push_back(limit);
+      row.limited_by.push_back(limited_by);
     }
     std::set<double> heights;
     for (const auto& [heading, by_height] : per_heading) {
@@ -82,6 +112,35 @@ OperabilityTable operability_table(const ReportSummary& summary) {
     table.rows.push_back(row);
   }
   return table;
+}
+
+std::string operability_markdown(const OperabilityTable& table) {
+  std::string out = "| sea states | heights tested [m] |";
+  std::string rule = "|---|---|";
+  for (double h : table.headings_deg) {
+    out += fmt::format(" {:g} deg |", h);
+    rule += "---|";
+  }
+  out += "\n" + rule + "\n";
+  for (const OperabilityRow& row : table.rows) {
+    std::string heights;
+    for (double h : row.heights_m) {
+      heights += (heights.empty() ? "" : ", ") + fmt::format("{:g}", h);
+    }
+    out += fmt::format("| {} | {} |", row.label, heights);
+    for (std::size_t i = 0; i < row.limit_m.size(); ++i) {
+      if (!row.limit_m[i] && row.limited_by[i].empty()) {
+        out += " - |";  // heading not in this group
+        continue;
+      }
+      const std::string height = row.limit_m[i] ? fmt::format("{:g} m", *row.limit_m[i])
+                                                : fmt::format("< {:g} m", row.heights_m.front());
+      out += row.limited_by[i].empty() ? fmt::format(" {} |", height)
+                                       : fmt::format(" {}, {} |", height, row.limited_by[i]);
+    }
+    out += "\n";
+  }
+  return out;
 }
 
 PlotFile write_operability_plot(const OperabilityTable& table, const std::filesystem::path& dir) {

@@ -10,6 +10,7 @@
 
 #include "tools/report/criteria_catalogue.hpp"
 #include "tools/report/labels.hpp"
+#include "tools/report/operability.hpp"
 
 namespace ctvsim::report {
 
@@ -186,6 +187,11 @@ std::string report_markdown(const ReportSummary& summary) {
       }
       out += "|\n";
     }
+  }
+  if (has_operability(summary)) {
+    out += "\n## Operability\n\nPer heading and period group, the largest height at which every criterion passes "
+           "(and every smaller height tested too), and the criterion that fails at the next height tested.\n\n" +
+           operability_markdown(operability_table(summary));
   }
   const std::vector<std::string> failures = failure_lines(summary);
   if (!failures.empty()) {

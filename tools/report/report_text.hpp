@@ -20,7 +20,8 @@ std::string report_table(const ReportSummary& summary);
 // (named in the `unit` column: "%" or "deg"); undefined statistics as empty fields.
 std::string report_csv(const ReportSummary& summary);
 
-// A Markdown document: the campaign, one table per sea state, then the failure lines.
+// A Markdown document: the campaign, one table per sea state, the operability table when there are
+// several sea states, then the failure lines.
 std::string report_markdown(const ReportSummary& summary);
 
 }  // namespace ctvsim::report

@@ -50,6 +50,13 @@ TEST_CASE("limit per heading: the largest height with every smaller height passi
   CHECK(table.rows[1].label == "Tp 11.3 s, gamma 3.3");
   CHECK(*table.rows[1].limit_m[0] == 1.0);
   CHECK(*table.rows[1].limit_m[1] == 2.0);
+  // The criterion failing at the first failing height is named; none where every height passes.
+  CHECK(table.rows[0].limited_by == std::vector<std::string>{"friction", "friction"});
+  CHECK(table.rows[1].limited_by == std::vector<std::string>{"friction", ""});
+  CHECK(operability_markdown(table) ==
+        "| sea states | heights tested [m] | 0 deg | 90 deg |\n|---|---|---|---|\n"
+        "| Tp 8 s, gamma 3.3 | 1, 1.5, 2 | 1.5 m, friction | < 1 m, friction |\n"
+        "| Tp 11.3 s, gamma 3.3 | 1, 1.5, 2 | 1 m, friction | 2 m |\n");
 
   const testing::ScratchDir dir;
   const PlotFile file = write_operability_plot(table, dir.path());
@@ -57,6 +64,26 @@ TEST_CASE("limit per heading: the largest height with every smaller height passi
   const testing::PngImage png(dir.path() / "operability.png");
   CHECK(png.find(series_colour(0), 0.08).count > 50);
   CHECK(png.find(series_colour(1), 0.08).count > 50);
+}
+
+TEST_CASE("the limiting criteria are the ones failing at the first failing height, in report order") {
+  ReportSummary summary;
+  summary.cases.push_back(case_of(0, 1.0, 8.0, 0.0, true));
+  CaseSummary fails = case_of(1, 1.5, 8.0, 0.0, true);
+  QuantitySummary roll;
+  roll.key = "roll_rms_deg";
+  roll.pass = false;
+  QuantitySummary lateral;
+  lateral.key = "lateral";
+  lateral.pass = false;
+  fails.criteria.push_back(roll);
+  fails.criteria.push_back(lateral);
+  summary.cases.push_back(fails);
+  summary.cases.push_back(case_of(2, 2.0, 8.0, 0.0, false));
+  const OperabilityTable table = operability_table(summary);
+  REQUIRE(table.rows.size() == 1);
+  CHECK(*table.rows[0].limit_m[0] == 1.0);
+  CHECK(table.rows[0].limited_by[0] == "roll + lateral");
 }
 
 TEST_CASE("one sea state has no operability table") {

@@ -56,4 +56,9 @@ TEST_CASE("markdown: one table per sea state, failures in bold") {
   CHECK(md.find("**no**") != std::string::npos);
   CHECK(md.find("| 45 | Friction Gamma_f [%] | 6 | 0 | 2.50 |") != std::string::npos);
   CHECK(md.find("## Failed runs") != std::string::npos);
+  // Two sea states of one period: the operability table, before the failed runs.
+  const auto operability = md.find("## Operability");
+  REQUIRE(operability != std::string::npos);
+  CHECK(operability < md.find("## Failed runs"));
+  CHECK(md.find("| sea states | heights tested [m] |", operability) != std::string::npos);
 }
