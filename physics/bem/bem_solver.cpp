@@ -1,6 +1,7 @@
 // Radiation and diffraction solves, forces, and the Haskind cross-check.
 #include "physics/bem/bem_solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -34,18 +35,26 @@ Eigen::MatrixXcd integrate_on_modes(const PanelModel& model, const Eigen::Matrix
          (area.cast<std::complex<double>>().asDiagonal() * values);
 }
 
-// Body potentials from the extended Green identity for the normal velocities (body panels x columns).
+// Body potentials from the extended Green identity for the right-hand sides rhs (all rows x columns:
+// -int G V_n for a given normal velocity V_n, or 4 pi phi_0 for the total diffraction potential).
 // Unknowns: phi on the body panels and source strengths mu on the lid panels; rows: the body
 // points, and u = 0 at the lid points, where u is the Green-identity field plus the lid sources.
-Eigen::MatrixXcd solve_potential(const InfluenceMatrices& influence, Eigen::Index n_body,
-                                 const Eigen::MatrixXcd& normal_velocity) {
+Eigen::MatrixXcd solve_potential(const InfluenceMatrices& influence, Eigen::Index n_body, const Eigen::MatrixXcd& rhs) {
   const Eigen::Index rows = influence.dipole.rows();
   Eigen::MatrixXcd system(rows, rows);
   system.leftCols(n_body) = -influence.dipole;
   system.topLeftCorner(n_body, n_body).diagonal().array() += 2.0 * std::numbers::pi;
   system.rightCols(rows - n_body) = -4.0 * std::numbers::pi * influence.lid_source;
-  const Eigen::MatrixXcd rhs = -(influence.source * normal_velocity);
   return Eigen::PartialPivLU<Eigen::MatrixXcd>(system).solve(rhs).topRows(n_body);
+}
+
+// Depth (m) of the deepest lid panel of the model, 0 without lids.
+double deepest_lid_m(const PanelModel& model) {
+  double depth = 0.0;
+  for (std::size_t i = model.body_panel_count; i < model.panels.size(); ++i) {
+    depth = std::max(depth, -model.panels[i].centroid_m.z());
+  }
+  return depth;
 }
 
 }  // namespace
@@ -67,7 +76,16 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
 
 FrequencyResult BemSolver::solve_with(const GreenFunction& green, double omega,
                                       const std::vector<double>& headings_rad) const {
-  const PanelModel& model = model_;
+  // The lid of this frequency: raised to kLidLayerKd / K where it lies deeper, so that the layer
+  // between it and the free surface cannot resonate.
+  const double max_lid_depth_m = kLidLayerKd * settings_.gravity_m_s2 / (omega * omega);
+  PanelModel raised_lid;
+  if (deepest_lid_m(model_) > max_lid_depth_m) {
+    BemSettings raised = settings_;
+    raised.lid.max_depth_m = max_lid_depth_m;
+    raised_lid = build_panel_model(bodies_, raised, true);
+  }
+  const PanelModel& model = raised_lid.panels.empty() ? model_ : raised_lid;
   const double rho = settings_.water_density_kg_m3;
   const auto n_body = static_cast<Eigen::Index>(model.body_panel_count);
   const int modes = model.mode_count;
@@ -81,26 +99,28 @@ FrequencyResult BemSolver::solve_with(const GreenFunction& green, double omega,
   const InfluenceMatrices influence = assemble_influence(model, green);
   r.assembly_s = seconds_since(t0);
 
-  // Normal velocities: unit velocity in each mode, then minus the incident normal velocity.
-  Eigen::MatrixXcd normal_velocity(n_body, modes + n_heading);
-  normal_velocity.leftCols(modes) = model.mode_normal.cast<std::complex<double>>();
-  Eigen::MatrixXcd phi_incident(n_body, n_heading);
+  // Right-hand sides: the radiation problems -int G V_n for unit velocity in each mode; the
+  // diffraction problems for the total potential phi_0 + phi_s (WAMIT ISCATT = 0), 4 pi phi_0 at
+  // every collocation point, body and lid (the incident wave's own Green identity).
+  const auto rows = static_cast<Eigen::Index>(model.panels.size());
+  Eigen::MatrixXcd rhs(rows, modes + n_heading);
+  rhs.leftCols(modes) = -(influence.source * model.mode_normal.cast<std::complex<double>>());
   Eigen::MatrixXcd dn_incident(n_body, n_heading);
   for (Eigen::Index h = 0; h < n_heading; ++h) {
     const IncidentWave wave(omega, headings_rad[static_cast<std::size_t>(h)], settings_.water_depth_m,
                             settings_.gravity_m_s2);
-    for (Eigen::Index i = 0; i < n_body; ++i) {
+    for (Eigen::Index i = 0; i < rows; ++i) {
       const PanelGeometry& g = model.panels[static_cast<std::size_t>(i)];
-      phi_incident(i, h) = wave.potential(g.centroid_m);
-      dn_incident(i, h) = g.normal.cast<std::complex<double>>().dot(wave.velocity(g.centroid_m));
-      normal_velocity(i, modes + h) = -dn_incident(i, h);
+      rhs(i, modes + h) = 4.0 * std::numbers::pi * wave.potential(g.centroid_m);
+      if (i < n_body) dn_incident(i, h) = g.normal.cast<std::complex<double>>().dot(wave.velocity(g.centroid_m));
     }
   }
+  const Eigen::MatrixXcd phi_incident = rhs.block(0, modes, n_body, n_heading) / (4.0 * std::numbers::pi);
   const auto t1 = Clock::now();
-  const Eigen::MatrixXcd phi = solve_potential(influence, n_body, normal_velocity);
+  const Eigen::MatrixXcd phi = solve_potential(influence, n_body, rhs);
   r.solve_s = seconds_since(t1);
   r.radiation_potential = phi.leftCols(modes);
-  r.scattered_potential = phi.rightCols(n_heading);
+  r.scattered_potential = phi.rightCols(n_heading) - phi_incident;  // total minus incident
   r.incident_normal_velocity = dn_incident;
   const Eigen::MatrixXcd radiation_force = integrate_on_modes(model, r.radiation_potential);  // int phi_k n_j
   r.added_mass = -rho * radiation_force.real();
@@ -127,7 +147,7 @@ Eigen::MatrixXd BemSolver::limit_added_mass_with(const GreenFunction& green) con
   const PanelModel& model = model_no_lid_;
   const InfluenceMatrices influence = assemble_influence(model, green);
   const Eigen::MatrixXcd phi = solve_potential(influence, static_cast<Eigen::Index>(model.body_panel_count),
-                                               model.mode_normal.cast<std::complex<double>>());
+                                               -(influence.source * model.mode_normal.cast<std::complex<double>>()));
   return -settings_.water_density_kg_m3 * integrate_on_modes(model, phi).real();
 }
 

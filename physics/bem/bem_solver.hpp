@@ -2,17 +2,25 @@
 //
 // Formulation (as WAMIT's low-order potential formulation): the potential phi on each body panel,
 // from Green's theorem collocated at panel centroids, normals n into the fluid,
-//   body point i:  2 pi phi_i - sum_j phi_j D_ij - 4 pi sum_l mu_l E_il = - sum_j S_ij V_n,j
-//   lid point l:          - sum_j phi_j D_lj - 4 pi sum_m mu_m E_lm = - sum_j S_lj V_n,j
+//   body point i:  2 pi phi_i - sum_j phi_j D_ij - 4 pi sum_l mu_l E_il = b_i
+//   lid point l:          - sum_j phi_j D_lj - 4 pi sum_m mu_m E_lm = b_l
 // with D_ij = int_Sj dG/dn_xi dS and S_ij = int_Sj G dS over body panels, E_il = int_Sl G dS over
-// the lid panels (just below the interior free surface), mu the lid source strengths. The field
+// the lid panels (just below the interior free surface), mu the lid source strengths. Radiation:
+// b = - sum_j S_ij V_n,j for the mode's normal velocity V_n. Diffraction is solved for the total
+// potential phi_0 + phi_s (WAMIT's ISCATT = 0): V_n = 0 and b = 4 pi phi_0 at the collocation point,
+// from Green's identity of the incident wave over the body's interior (-2 pi phi_0 on the body,
+// -4 pi phi_0 inside). It converges faster in short waves than the scattered-potential form
+// (b = sum_j S_ij dphi_0/dn_j, the source-weighted normal derivative of the incident wave), and is
+// the discretisation WAMIT's reference runs use (docs/bem.md, "Measured"). The field
 // u = (1/4 pi) int (phi dG/dn - G V_n) + int mu G then vanishes on the body's inner side and on the
-// lid, so inside the body u = 0 (Dirichlet problem, no eigenvalues), hence mu = 0 and phi is the
+// lid, so below the lid u = 0 (Dirichlet problem, no eigenvalues), hence mu = 0 and phi is the
 // unique exterior solution at every frequency: the irregular frequencies are removed (an extended
 // boundary-integral equation in the spirit of Kleinman 1982 and Lee, Newman & Zhu 1996). The thin
-// layer between the lid and z = 0 only resonates for K above 1 / lid depth, beyond the mesh's range.
-// Dense complex LU (Eigen PartialPivLU), all right-hand sides at once; the diffraction problem is
-// solved for the scattered potential (V_n = -dphi_0/dn).
+// layer between the lid (depth d) and z = 0 has eigenfunctions sinh(kappa (z + d)) psi(x, y) with
+// tanh(kappa d) = kappa / K, i.e. resonances for every K > 1 / d, and its system degrades already
+// as K d nears 1: at each frequency the lid is raised to d = kLidLayerKd / K where it lies deeper
+// (short waves; a shallow lid costs accuracy in long waves, docs/bem.md).
+// Dense complex LU (Eigen PartialPivLU), all right-hand sides at once.
 // Conventions follow WAMIT: time factor e^{+i omega t}, modes about each body's mesh origin,
 // A_jk - i B_jk / omega = -rho int phi_k n_j dS, X_j = i omega rho int (phi_0 + phi_s) n_j dS for
 // unit wave amplitude.
@@ -29,6 +37,9 @@
 #include "physics/bem/panel_model.hpp"
 
 namespace ctvsim::bem {
+
+// The largest K d of the lid (K = omega^2 / g, d its depth below the free surface).
+inline constexpr double kLidLayerKd = 0.2;
 
 // Everything the solver finds at one wave frequency (modes: 6 per moving body, in body order).
 struct FrequencyResult {
@@ -75,7 +86,7 @@ class BemSolver {
 
   const std::vector<BemBody>& bodies() const { return bodies_; }
   const BemSettings& settings() const { return settings_; }
-  // The panel model with lids (as used at wave frequencies).
+  // The panel model with lids at their nominal depth (raised per frequency in short waves).
   const PanelModel& model() const { return model_; }
   int mode_count() const { return model_.mode_count; }
 

@@ -147,7 +147,7 @@ PanelMesh make_irregular_frequency_lid(const PanelMesh& body, const LidSpec& spe
   for (const Panel& p : body.panels) {
     for (int k = 0; k < p.vertex_count; ++k) z_bottom = std::min(z_bottom, p.vertex_m[static_cast<std::size_t>(k)].z());
   }
-  const double z_lid = -std::min(spec.depth_fraction * panel, 0.4 * -z_bottom);
+  const double z_lid = -std::min({spec.depth_fraction * panel, 0.4 * -z_bottom, spec.max_depth_m});
   for (std::size_t i = 0; i < loops.size(); ++i) {
     int depth = 0;
     for (std::size_t j = 0; j < loops.size(); ++j) {

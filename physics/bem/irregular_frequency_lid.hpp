@@ -2,6 +2,8 @@
 // equation: Kleinman 1982; Lee, Newman & Zhu 1996; WAMIT IRR = 1; Capytaine's lid).
 #pragma once
 
+#include <limits>
+
 #include <Eigen/Dense>
 
 #include "physics/bem/panel_mesh.hpp"
@@ -13,6 +15,8 @@ struct LidSpec {
   double panel_size_m = 0.0;     // target lid panel size (m); <= 0: twice the mean waterline edge length
   double depth_fraction = 1.0;   // the lid lies depth_fraction lid panel sizes below the free surface
                                  // (at most 0.4 of the body's depth), inside the body's section there
+  double max_depth_m = std::numeric_limits<double>::infinity();  // and at most this deep (m): the
+                                 // solver keeps K * depth <= kLidLayerKd at each frequency (bem_solver.hpp)
 };
 
 // The lid inside the waterline of a wetted body mesh in the world frame: for each waterline loop
