@@ -152,7 +152,9 @@ PlotFile write_operability_plot(const OperabilityTable& table, const std::filesy
   double top = 0.0;
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     const OperabilityRow& row = table.rows[r];
-    LineSeries line{row.label, table.headings_deg, {}, series_colour(r), 1.8, false, true};
+    // Earlier groups are drawn wider, so a later line on the same limits leaves them visible around it.
+    const double width_px = 1.8 + 2.0 * static_cast<double>(table.rows.size() - 1 - r);
+    LineSeries line{row.label, table.headings_deg, {}, series_colour(r), width_px, false, true};
     for (const std::optional<double>& limit : row.limit_m) {
       line.y.push_back(limit ? *limit : std::nan(""));
     }
