@@ -137,6 +137,28 @@ std::pair<cd, cd> hold_integrals(cd z) {
   return {(ez - 1.0) / z, (ez - 1.0 - z) / (z * z)};
 }
 
+// Advances the states FIRST .. END - 1 of one pair (input velocity UP at the previous step, UC now)
+// and writes each one's share Re(c x) of the memory integral into TERM. The per-run arrays are
+// apart from the model's and from each other (restrict: the loop vectorises).
+void update_pair_states(const RadiationStateSpace& m, int first, int end, double up, double uc,
+                        double* __restrict x_re, double* __restrict x_im, double* __restrict term) {
+  const double* pr = m.phi_re.data();
+  const double* pi = m.phi_im.data();
+  const double* gpr = m.g_prev_re.data();
+  const double* gpi = m.g_prev_im.data();
+  const double* gcr = m.g_curr_re.data();
+  const double* gci = m.g_curr_im.data();
+  const double* cr = m.c_re.data();
+  const double* ci = m.c_im.data();
+  for (int s = first; s < end; ++s) {
+    const double nr = pr[s] * x_re[s] - pi[s] * x_im[s] + gpr[s] * up + gcr[s] * uc;
+    const double ni = pr[s] * x_im[s] + pi[s] * x_re[s] + gpi[s] * up + gci[s] * uc;
+    x_re[s] = nr;
+    x_im[s] = ni;
+    term[s] = cr[s] * nr - ci[s] * ni;
+  }
+}
+
 }  // namespace
 
 StateSpaceFit fit_state_space(const RetardationFunctions& k, const StateSpaceFitOptions& options,
@@ -224,8 +246,11 @@ RadiationStateSpace discretise(const StateSpaceFit& fit, double dt_s) {
   }
   m.input.resize(size);
   m.output.resize(size);
+  m.pair_begin.resize(static_cast<Eigen::Index>(fit.pairs.size()) + 1);
   Eigen::Index s = 0;
-  for (const auto& pair : fit.pairs) {
+  for (std::size_t p = 0; p < fit.pairs.size(); ++p) {
+    const PairFit& pair = fit.pairs[p];
+    m.pair_begin(static_cast<Eigen::Index>(p)) = static_cast<int>(s);
     for (std::size_t r = 0; r < pair.poles.size(); ++r, ++s) {
       const cd z = pair.poles[r] * dt_s;
       const cd phi = std::exp(z);
@@ -248,6 +273,7 @@ RadiationStateSpace discretise(const StateSpaceFit& fit, double dt_s) {
       m.output(s) = pair.i;
     }
   }
+  m.pair_begin(static_cast<Eigen::Index>(fit.pairs.size())) = static_cast<int>(s);
   return m;
 }
 
@@ -256,33 +282,30 @@ RadiationStateSpaceState make_state(const RadiationStateSpace& model) {
   st.x_re = Eigen::ArrayXd::Zero(model.n_states());
   st.x_im = Eigen::ArrayXd::Zero(model.n_states());
   st.v_prev = Eigen::VectorXd::Zero(model.n_modes);
+  st.term = Eigen::ArrayXd::Zero(model.n_states());
   return st;
 }
 
 void advance(const RadiationStateSpace& model, RadiationStateSpaceState& state, const Eigen::Ref<const Eigen::VectorXd>& v,
              Eigen::Ref<Eigen::VectorXd> f_rad) {
   f_rad.setZero();
-  const int n = model.n_states();
-  const double* pr = model.phi_re.data();
-  const double* pi = model.phi_im.data();
-  const double* gpr = model.g_prev_re.data();
-  const double* gpi = model.g_prev_im.data();
-  const double* gcr = model.g_curr_re.data();
-  const double* gci = model.g_curr_im.data();
-  const double* cr = model.c_re.data();
-  const double* ci = model.c_im.data();
-  const int* in = model.input.data();
-  const int* out = model.output.data();
-  double* xr = state.x_re.data();
-  double* xi = state.x_im.data();
-  const double* vp = state.v_prev.data();
-  for (int s = 0; s < n; ++s) {
-    const double up = vp[in[s]], uc = v[in[s]];
-    const double nr = pr[s] * xr[s] - pi[s] * xi[s] + gpr[s] * up + gcr[s] * uc;
-    const double ni = pr[s] * xi[s] + pi[s] * xr[s] + gpi[s] * up + gci[s] * uc;
-    xr[s] = nr;
-    xi[s] = ni;
-    f_rad[out[s]] -= cr[s] * nr - ci[s] * ni;
+  const int* begin = model.pair_begin.data();
+  const auto n_pairs = static_cast<int>(model.pair_begin.size()) - 1;
+  for (int p = 0; p < n_pairs; ++p) {
+    const int j = model.input(begin[p]);
+    update_pair_states(model, begin[p], begin[p + 1], state.v_prev[j], v[j], state.x_re.data(), state.x_im.data(),
+                       state.term.data());
+  }
+  // The shares subtracted from their output in state order (the bits of a plain loop over the
+  // states), each pair's sum in a register.
+  const double* term = state.term.data();
+  for (int p = 0; p < n_pairs; ++p) {
+    const int i = model.output(begin[p]);
+    double f = f_rad[i];
+    for (int s = begin[p]; s < begin[p + 1]; ++s) {
+      f -= term[s];
+    }
+    f_rad[i] = f;
   }
   state.v_prev = v;
 }

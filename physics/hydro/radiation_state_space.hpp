@@ -84,6 +84,8 @@ struct RadiationStateSpace {
   Eigen::ArrayXd c_re, c_im;          // per state, units of K
   Eigen::ArrayXi input;               // per state: velocity mode j
   Eigen::ArrayXi output;              // per state: force mode i
+  Eigen::ArrayXi pair_begin;          // first state of each fitted pair (a pair's states are
+                                      // consecutive, pairs in (i, j) order), then n_states()
 
   // Number of complex states.
   int n_states() const { return static_cast<int>(phi_re.size()); }
@@ -97,6 +99,7 @@ RadiationStateSpace discretise(const StateSpaceFit& fit, double dt_s);
 struct RadiationStateSpaceState {
   Eigen::ArrayXd x_re, x_im;  // per state: integral of exp(p (t - tau)) v_j(tau) dtau, m or rad
   Eigen::VectorXd v_prev;     // velocity at the previous step, m/s and rad/s (N)
+  Eigen::ArrayXd term;        // scratch per state: its share Re(c x) of the force, N or N m
 };
 
 // A state at rest (zero velocity history).
