@@ -17,7 +17,7 @@ RunSignals::RunSignals(long samples) {
 
 void RunSignals::record(const Simulation& simulation) {
   constexpr double kDeg = 180.0 / std::numbers::pi;
-  const Vector6d xi = simulation.displacement();
+  const Vector6d& xi = simulation.displacement();
   const LockReactions reactions = simulation.lock_reactions();
   t_s.push_back(simulation.time_s());
   eta_f_m.push_back(simulation.elevation_at_fender_m());

@@ -76,6 +76,7 @@ Simulation::Simulation(const Model& model, const JobKey& key)
   const auto& xi = model_.equilibrium.xi;
   world_ = std::make_unique<OdeWorld>(
       ode_world_spec(model_, model_.equilibrium.p_WO_W_m, rotation_from_euler(xi[3], xi[4], xi[5])));
+  update_displacement();
   fender_ = std::make_unique<FenderContact>(model_.friction, model_.compliant, model_.lateral_friction, model_.dt_s,
                                             world_->tube_count());
   if (model_.state_space) {
@@ -100,11 +101,12 @@ void Simulation::displace(const Vector6d& dxi) {
   const Eigen::Vector3d p = model_.equilibrium.p_WO_W_m + dxi.head<3>();
   world_ = std::make_unique<OdeWorld>(
       ode_world_spec(model_, p, rotation_from_euler(xi[3] + dxi[3], xi[4] + dxi[4], xi[5] + dxi[5])));
+  update_displacement();
 }
 
-Vector6d Simulation::displacement() const {
+void Simulation::update_displacement() {
   const Eigen::Matrix3d R = world_->R_WB();
-  return displacement_O(world_->p_WG_W() - R * model_.p_OG_B_m, R, model_.p_WO_hs_W_m);
+  xi_ = displacement_O(world_->p_WG_W() - R * model_.p_OG_B_m, R, model_.p_WO_hs_W_m);
 }
 
 double Simulation::elevation_at_fender_m() const { return wave_series_(step_index_, kElevationSignal); }
@@ -118,11 +120,9 @@ double Simulation::thrust_N() const {
 
 void Simulation::compute_loads() {
   const Eigen::Matrix3d R = world_->R_WB();
-  const Eigen::Vector3d p_WG = world_->p_WG_W();
   const Eigen::Vector3d w = world_->w_WB_W();
   const Eigen::Vector3d r_GO_W = -(R * model_.p_OG_B_m);
   const Eigen::Vector3d v_O = world_->v_WG_W() + w.cross(r_GO_W);
-  const Vector6d xi = displacement_O(p_WG + r_GO_W, R, model_.p_WO_hs_W_m);
   Vector6d nu;
   nu << v_O, w;
 
@@ -138,7 +138,7 @@ void Simulation::compute_loads() {
   }
   loads_.radiation_memory = radiation_force_;
   // 3. Restoring, extra damping, thrust, and the A_inf force of the previous acceleration (for the record).
-  loads_.restoring = hydro::restoring_force(model_.C_O, xi);
+  loads_.restoring = hydro::restoring_force(model_.C_O, xi_);
   loads_.viscous = hydro::extra_damping_force(model_.extra_damping, nu);
   loads_.thrust.setZero();
   const Eigen::Vector3d thrust_W = model_.thrust_per_propeller_N * R.col(0);
@@ -188,6 +188,7 @@ bool Simulation::step() {
   world_->step(model_.dt_s);
   fender_->after_step(*world_);
   ++step_index_;
+  update_displacement();
   const Eigen::Vector3d v1 = world_->v_WG_W();
   const Eigen::Vector3d w1 = world_->w_WB_W();
   const Eigen::Vector3d p1 = world_->p_WG_W();

@@ -61,7 +61,7 @@ class Simulation {
   // Simulated time, s.
   [[nodiscard]] double time_s() const { return static_cast<double>(step_index_) * model_.dt_s; }
   // Displacement of O from its hydrostatic pose (m, rad).
-  [[nodiscard]] Vector6d displacement() const;
+  [[nodiscard]] const Vector6d& displacement() const { return xi_; }
   // Fender axis centre in W, m (the fender's contact point height z_c is its z).
   [[nodiscard]] Eigen::Vector3d fender_position_W() const { return world_->p_WF_W(); }
   // Incident elevation at the fender's mean position at the current time, m.
@@ -86,6 +86,8 @@ class Simulation {
  private:
   // Stage 1-3: the loads at the current time from the current state.
   void compute_loads();
+  // Displacement of O at the world's current pose into xi_ (once per pose: the loads and the record share it).
+  void update_displacement();
   // Marks the run failed at the current time.
   bool fail(const std::string& reason);
 
@@ -98,6 +100,7 @@ class Simulation {
   std::optional<hydro::RadiationConvolutionState> convolution_;  // velocity history (convolution method)
   Eigen::VectorXd velocity_O_;                                   // scratch (6): radiation input
   Eigen::VectorXd radiation_force_;                              // scratch (6): radiation output
+  Vector6d xi_ = Vector6d::Zero();                               // displacement of O at the current pose, m and rad
   Vector6d a_prev_G_W_ = Vector6d::Zero();                       // previous step's acceleration of G and angular, W
   StepLoads loads_;                                              // loads of the last step
   Eigen::Vector3d remainder_force_W_N_ = Eigen::Vector3d::Zero();
