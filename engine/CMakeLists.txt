@@ -11,6 +11,7 @@ add_library(ctvsim_engine STATIC
   radiation_cache.cpp
   simulation.cpp
   run_signals.cpp
+  run_workspace.cpp
   run.cpp
 )
 target_link_libraries(ctvsim_engine PUBLIC ctvsim_physics ctvsim_ode ctvsim_criteria Eigen3::Eigen)

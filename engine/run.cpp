@@ -13,6 +13,17 @@
 
 namespace ctvsim::engine {
 
+namespace {
+
+// What each thread keeps between its runs (engine/run_workspace.hpp): the wave synthesiser and
+// series, and the signal buffers, rewritten by every run.
+struct ThreadRunMemory {
+  RunWorkspace workspace;                                        // synthesiser and wave series
+  RunSignals signals{0};                                         // the analysed window's signals
+};
+
+}  // namespace
+
 RunResult run(const Model& model, const JobKey& key, bool keep_series, double series_dt_s) {
   const auto wall_start = std::chrono::steady_clock::now();
   const ModelData& m = model.data();
@@ -25,8 +36,10 @@ RunResult run(const Model& model, const JobKey& key, bool keep_series, double se
   }
   RunResult result;
   result.key = key;
-  Simulation simulation(model, key);
-  RunSignals signals(m.n_steps - m.n_ramp_steps + 1);
+  thread_local ThreadRunMemory memory;
+  Simulation simulation(model, key, &memory.workspace);
+  RunSignals& signals = memory.signals;
+  signals.reset(m.n_steps - m.n_ramp_steps + 1);
   bool ok = true;
   while (ok && simulation.steps_done() < m.n_steps) {
     ok = simulation.step();

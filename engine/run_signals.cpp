@@ -6,12 +6,16 @@
 
 namespace ctvsim::engine {
 
-RunSignals::RunSignals(long samples) {
+RunSignals::RunSignals(long samples) { reset(samples); }
+
+void RunSignals::reset(long samples) {
   const auto n = static_cast<std::size_t>(samples);
   for (auto* v : {&t_s, &eta_f_m, &z_contact_W_m, &normal_N, &friction_N, &surge_m, &heave_m, &roll_deg, &pitch_deg,
                   &F_y_hydro_N, &sway_reaction_N, &yaw_reaction_N_m}) {
+    v->clear();
     v->reserve(n);
   }
+  contact_state.clear();
   contact_state.reserve(n);
 }
 

@@ -26,6 +26,8 @@ struct RunSignals {
 
   // Buffers for SAMPLES values each (allocated here, never again).
   explicit RunSignals(long samples);
+  // Empties every buffer for a new run of SAMPLES values, keeping the memory already allocated.
+  void reset(long samples);
   // Appends the simulation's current state (after a step).
   void record(const Simulation& simulation);
   // Every STRIDE-th sample as the result's time series.

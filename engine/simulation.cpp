@@ -47,20 +47,23 @@ OdeWorldSpec ode_world_spec(const ModelData& model, const Eigen::Vector3d& p_WO_
   return spec;
 }
 
-Simulation::Simulation(const Model& model, const JobKey& key)
-    : model_(model.data()), velocity_O_(Eigen::VectorXd::Zero(6)), radiation_force_(Eigen::VectorXd::Zero(6)) {
+Simulation::Simulation(const Model& model, const JobKey& key, RunWorkspace* workspace)
+    : model_(model.data()), own_workspace_(workspace == nullptr ? std::make_unique<RunWorkspace>() : nullptr),
+      workspace_(workspace == nullptr ? own_workspace_.get() : workspace), velocity_O_(Eigen::VectorXd::Zero(6)),
+      radiation_force_(Eigen::VectorXd::Zero(6)) {
   // Stage 1 for the whole run: the realisation and its linear signals, once.
+  Eigen::MatrixXd& wave_series = workspace_->wave_series;
   if (model_.calm) {
-    wave_series_ = Eigen::MatrixXd::Zero(model_.grid.n_samples, kWaveSignals);
+    wave_series.setZero(model_.grid.n_samples, kWaveSignals);
   } else {
     const waves::PhaseKey phase_key{key.campaign_seed, static_cast<std::uint64_t>(key.sea_state_index),
                                     key.heading_deg, key.run_seed};
     const waves::WaveComponents components = waves::realise(model_.discretisation, phase_key);
-    waves::WaveSynthesiser synthesiser(model_.grid);
-    synthesiser.synthesise(components, std::span<const Eigen::MatrixXcd>(model_.transfers), wave_series_);
+    workspace_->synthesiser(model_.grid)
+        .synthesise(components, std::span<const Eigen::MatrixXcd>(model_.transfers), wave_series);
     const double ramp_s = model_.inputs.simulation.ramp_s;
     for (int dof = 0; dof < 6; ++dof) {
-      waves::apply_ramp(wave_series_.col(dof), model_.dt_s, ramp_s);
+      waves::apply_ramp(wave_series.col(dof), model_.dt_s, ramp_s);
     }
     if (model_.drift_coefficient[0].size() > 0) {
       const Eigen::ArrayXXd a2 = components.amplitude_m.array().square();
@@ -109,7 +112,9 @@ void Simulation::update_displacement() {
   xi_ = displacement_O(world_->p_WG_W() - R * model_.p_OG_B_m, R, model_.p_WO_hs_W_m);
 }
 
-double Simulation::elevation_at_fender_m() const { return wave_series_(step_index_, kElevationSignal); }
+double Simulation::elevation_at_fender_m() const {
+  return workspace_->wave_series(step_index_, kElevationSignal);
+}
 
 double Simulation::energy_cut_frequency() const { return energy_cut_frequency_; }
 double Simulation::energy_cut_direction() const { return energy_cut_direction_; }
@@ -127,7 +132,7 @@ void Simulation::compute_loads() {
   nu << v_O, w;
 
   // 1. Wave loads at t from the precomputed (ramped) series.
-  loads_.excitation = wave_series_.row(step_index_).head<6>().transpose();
+  loads_.excitation = workspace_->wave_series.row(step_index_).head<6>().transpose();
   loads_.drift = waves::ramp_factor(time_s(), model_.inputs.simulation.ramp_s) * drift_full_;
   // 2. Radiation memory from the velocity history.
   velocity_O_ = nu;

@@ -15,6 +15,7 @@
 #include "engine/ode_world.hpp"
 #include "engine/rigid_body.hpp"
 #include "engine/run_result.hpp"
+#include "engine/run_workspace.hpp"
 #include "physics/hydro/radiation_convolution.hpp"
 #include "physics/hydro/radiation_state_space.hpp"
 
@@ -43,8 +44,10 @@ OdeWorldSpec ode_world_spec(const ModelData& model, const Eigen::Vector3d& p_WO_
 class Simulation {
  public:
   // Realises KEY's waves for MODEL and places the vessel in static equilibrium at t = 0.
-  // The calling thread must hold an OdeThread. MODEL must outlive the simulation.
-  Simulation(const Model& model, const JobKey& key);
+  // The calling thread must hold an OdeThread. MODEL must outlive the simulation. WORKSPACE: the
+  // calling thread's reusable run memory (outliving the simulation, used by no other run
+  // meanwhile), or null for memory of its own.
+  Simulation(const Model& model, const JobKey& key, RunWorkspace* workspace = nullptr);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
@@ -94,7 +97,9 @@ class Simulation {
   const ModelData& model_;
   std::unique_ptr<OdeWorld> world_;                              // this run's ODE world, body, geoms, locks
   std::unique_ptr<FenderContact> fender_;                        // per-tube contact phases
-  Eigen::MatrixXd wave_series_;                                  // (n_samples x kWaveSignals): excitation (ramped), eta_f
+  std::unique_ptr<RunWorkspace> own_workspace_;                  // when the caller gave none
+  RunWorkspace* workspace_;                                      // wave synthesiser and series (n_samples x
+                                                                 // kWaveSignals): excitation (ramped), eta_f
   Vector6d drift_full_ = Vector6d::Zero();                       // mean drift at full ramp
   std::optional<hydro::RadiationStateSpaceState> state_space_;   // radiation memory (state-space method)
   std::optional<hydro::RadiationConvolutionState> convolution_;  // velocity history (convolution method)
