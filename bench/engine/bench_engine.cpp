@@ -28,6 +28,7 @@
 #include "engine/ode_runtime.hpp"
 #include "engine/run.hpp"
 #include "engine/run_signals.hpp"
+#include "engine/run_workspace.hpp"
 #include "engine/simulation.hpp"
 #include "physics/hydro/restoring.hpp"
 #include "tools/campaign/campaign_reader.hpp"
@@ -193,10 +194,13 @@ int main(int argc, char** argv) {
   RunResult result;
   const Timing t_run = best_of(repeat, [&] { result = run(model, key, false, 0.0); });
   const double rss_run_MB = peak_rss_MB();
-  const Timing t_setup = best_of(repeat, [&] { Simulation sim(model, key); });
+  // The parts reuse one workspace and signal buffers, as engine::run does on each thread.
+  RunWorkspace workspace;
+  RunSignals buffers(m.n_steps - m.n_ramp_steps + 1);
+  const Timing t_setup = best_of(repeat, [&] { Simulation sim(model, key, &workspace); });
   const Timing t_steps = minus(best_of(repeat,
                                        [&] {
-                                         Simulation sim(model, key);
+                                         Simulation sim(model, key, &workspace);
                                          while (sim.steps_done() < m.n_steps) {
                                            sim.step();
                                          }
@@ -204,12 +208,12 @@ int main(int argc, char** argv) {
                                t_setup);
   const Timing t_steps_recorded = minus(best_of(repeat,
                                                 [&] {
-                                                  Simulation sim(model, key);
-                                                  RunSignals signals(m.n_steps - m.n_ramp_steps + 1);
+                                                  Simulation sim(model, key, &workspace);
+                                                  buffers.reset(m.n_steps - m.n_ramp_steps + 1);
                                                   while (sim.steps_done() < m.n_steps) {
                                                     sim.step();
                                                     if (sim.steps_done() >= m.n_ramp_steps) {
-                                                      signals.record(sim);
+                                                      buffers.record(sim);
                                                     }
                                                   }
                                                 }),
