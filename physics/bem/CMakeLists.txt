@@ -11,7 +11,6 @@ add_library(ctvsim_bem STATIC
   green_function.cpp
   green_infinite_depth.cpp
   green_limits.cpp
-  green_quadrature.cpp
   hydrostatics.cpp
   incident_wave.cpp
   influence_matrices.cpp
@@ -24,4 +23,5 @@ add_library(ctvsim_bem STATIC
   rigid_body_motion.cpp
   wamit_output.cpp
 )
-target_link_libraries(ctvsim_bem PUBLIC Eigen3::Eigen)
+# ctvsim_waves: the Gauss-Legendre rules of the Green-function tabulations.
+target_link_libraries(ctvsim_bem PUBLIC Eigen3::Eigen ctvsim_waves)

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "physics/bem/green_quadrature.hpp"
+#include "physics/waves/quadrature.hpp"
 
 namespace ctvsim::bem {
 namespace {
@@ -138,7 +138,7 @@ BesselPair bessel_k01(double x) {
 BesselPair struve_h01(double x) {
   // A&S 12.1.7: H0 = (2/pi) int_0^1 sin(x t)/sqrt(1-t^2) dt = (2/pi) int_0^{pi/2} sin(x cos u) du,
   // H1 = (2x/pi) int_0^1 sqrt(1-t^2) sin(x t) dt = (2x/pi) int_0^{pi/2} sin^2 u sin(x cos u) du.
-  static const QuadratureRule rule = gauss_legendre(96);
+  static const waves::QuadratureRule rule = waves::gauss_legendre(96);
   const double half = 0.25 * std::numbers::pi;
   double h0 = 0.0;
   double h1 = 0.0;

@@ -13,7 +13,7 @@
 #include "physics/bem/green_dispersion.hpp"
 #include "physics/bem/green_infinite_depth.hpp"
 #include "physics/bem/green_interpolation.hpp"
-#include "physics/bem/green_quadrature.hpp"
+#include "physics/waves/quadrature.hpp"
 
 namespace ctvsim::bem {
 namespace {
@@ -65,7 +65,7 @@ struct Pole {
 // distance to the singularity at -singular_k, and symmetric panels centred on each pole cluster.
 void build_k_nodes(double max_width, double singular_k, double kmax, const std::vector<double>& poles,
                    std::vector<double>& nodes, std::vector<double>& weights) {
-  const QuadratureRule rule = gauss_legendre(kPanelNodes);
+  const waves::QuadratureRule rule = waves::gauss_legendre(kPanelNodes);
   auto width_at = [&](double k) { return std::min(max_width, 0.5 * (k + singular_k)); };
   // Protected intervals, each centred on one pole or on a close pair of poles.
   std::vector<std::pair<double, double>> protected_intervals;

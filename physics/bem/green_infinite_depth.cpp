@@ -8,7 +8,7 @@
 
 #include "physics/bem/green_bessel.hpp"
 #include "physics/bem/green_interpolation.hpp"
-#include "physics/bem/green_quadrature.hpp"
+#include "physics/waves/quadrature.hpp"
 
 namespace ctvsim::bem {
 namespace {
@@ -61,7 +61,7 @@ DeepWaterIntegralTable::Grid regular_part_grid(double step, int cells) {
   grid.cells = cells;
   const int n = cells + 1;
   grid.nodes.resize(static_cast<std::size_t>(n) * n);
-  const QuadratureRule rule = gauss_legendre(10);
+  const waves::QuadratureRule rule = waves::gauss_legendre(10);
   for (int i = 0; i < n; ++i) {
     const double X = i * step;
     double A = std::log(2.0) - kEulerGamma;

@@ -2,15 +2,18 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace ctvsim::waves {
 
-namespace {
-
-// Builds the n = 10 rule: roots of P_n by Newton from Chebyshev-like starts, weights 2 / ((1 - x^2) P_n'(x)^2).
-GaussLegendreRule make_gauss_legendre_10() {
-  constexpr int n = 10;
-  GaussLegendreRule rule{};
+QuadratureRule gauss_legendre(int n) {
+  if (n < 1) {
+    throw std::invalid_argument("gauss_legendre: need at least one node, got " + std::to_string(n));
+  }
+  QuadratureRule rule;
+  rule.nodes.assign(static_cast<std::size_t>(n), 0.0);
+  rule.weights.assign(static_cast<std::size_t>(n), 0.0);
   for (int r = 0; r < n; ++r) {
     double x = -std::cos(std::numbers::pi * (r + 0.75) / (n + 0.5));
     double derivative = 1.0;
@@ -29,16 +32,14 @@ GaussLegendreRule make_gauss_legendre_10() {
         break;
       }
     }
-    rule.node[static_cast<std::size_t>(r)] = x;
-    rule.weight[static_cast<std::size_t>(r)] = 2.0 / ((1.0 - x * x) * derivative * derivative);
+    rule.nodes[static_cast<std::size_t>(r)] = x;
+    rule.weights[static_cast<std::size_t>(r)] = 2.0 / ((1.0 - x * x) * derivative * derivative);
   }
   return rule;
 }
 
-}  // namespace
-
-const GaussLegendreRule& gauss_legendre_10() {
-  static const GaussLegendreRule rule = make_gauss_legendre_10();
+const QuadratureRule& gauss_legendre_10() {
+  static const QuadratureRule rule = gauss_legendre(10);
   return rule;
 }
 

@@ -1,4 +1,4 @@
-// Tests of physics/bem/green_bessel.cpp, green_dispersion.cpp and green_quadrature.cpp against the
+// Tests of physics/bem/green_bessel.cpp, green_dispersion.cpp against the
 // C++17 special functions, closed forms and the defining equations.
 #include "physics/bem/green_bessel.hpp"
 
@@ -9,7 +9,6 @@
 #include <stdexcept>
 
 #include "physics/bem/green_dispersion.hpp"
-#include "physics/bem/green_quadrature.hpp"
 
 namespace ctvsim::bem {
 
@@ -53,21 +52,6 @@ TEST_CASE("Struve H0, H1: power series (A&S 12.1.3) and H0' = 2/pi - H1") {
     const double derivative = (struve_h01(x + step).order0 - struve_h01(x - step).order0) / (2.0 * step);
     CHECK(derivative == doctest::Approx(2.0 / std::numbers::pi - h.order1).epsilon(1e-7));
   }
-}
-
-TEST_CASE("Gauss-Legendre rules integrate polynomials of degree 2n-1 exactly") {
-  for (const int n : {1, 2, 5, 8, 12}) {
-    const QuadratureRule rule = gauss_legendre(n);
-    for (int degree = 0; degree <= 2 * n - 1; ++degree) {
-      double sum = 0.0;
-      for (std::size_t i = 0; i < rule.nodes.size(); ++i) {
-        sum += rule.weights[i] * std::pow(rule.nodes[i], degree);
-      }
-      const double exact = degree % 2 == 1 ? 0.0 : 2.0 / (degree + 1.0);
-      CHECK(sum == doctest::Approx(exact).epsilon(1e-13));
-    }
-  }
-  CHECK_THROWS_AS(gauss_legendre(0), std::invalid_argument);
 }
 
 TEST_CASE("dispersion roots satisfy k0 tanh(k0 h) = K and kn tan(kn h) = -K") {

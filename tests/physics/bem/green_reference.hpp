@@ -5,7 +5,7 @@
 #include <cmath>
 #include <functional>
 
-#include "physics/bem/green_quadrature.hpp"
+#include "physics/waves/quadrature.hpp"
 
 namespace ctvsim::bem::test {
 
@@ -14,7 +14,7 @@ namespace ctvsim::bem::test {
 // at most panel_width up to where e^{-decay t} < 1e-18.
 inline double principal_value_integral(const std::function<double(double)>& F, double pole, double decay,
                                        double panel_width) {
-  static const QuadratureRule rule = gauss_legendre(12);
+  static const waves::QuadratureRule rule = waves::gauss_legendre(12);
   const double F_pole = F(pole);
   const double t_end = 2.0 * pole + 42.0 / decay;
   double sum = 0.0;
