@@ -6,6 +6,9 @@ target_compile_definitions(ctvsim_doctest_main PUBLIC
   CTVSIM_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/../shared/validation"
   CTVSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# The suites of the sanitizer build (`make test-sanitize` builds this target, not the whole tree).
+add_custom_target(ctvsim_sanitize_suites)
+
 # Adds doctest executable NAME built from SOURCES and linked to LIBS, registered with ctest.
 # Every suite also runs in the sanitizer build unless marked NO_SANITIZE (too slow there);
 # ARGS are extra doctest options (e.g. a test-case filter).
@@ -22,6 +25,7 @@ function(ctvsim_add_doctest name)
   endif()
   if(NOT T_NO_SANITIZE)
     set_tests_properties(${name} PROPERTIES LABELS sanitize)
+    add_dependencies(ctvsim_sanitize_suites ${name})
   endif()
 endfunction()
 
