@@ -79,6 +79,10 @@ std::optional<Json> parse_json_document(std::string_view text, const std::string
   } catch (const Json::parse_error& e) {
     errors.push_back({file, "", "(not valid JSON)", without_exception_tag(e.what())});
     return std::nullopt;
+  } catch (const Json::out_of_range& e) {
+    // A number beyond the range of a double (e.g. 1E+400): the parser reports it as out_of_range.
+    errors.push_back({file, "", "(number out of range)", without_exception_tag(e.what())});
+    return std::nullopt;
   }
 }
 

@@ -205,7 +205,7 @@ BemRun read_run(const std::string& file) {
   json j;
   try {
     j = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number beyond a double
     throw std::runtime_error(file + ": not valid JSON: " + e.what());
   }
   if (!j.is_object()) throw RunFileError(file, "/", j, "a JSON object");

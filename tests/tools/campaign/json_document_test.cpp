@@ -1,4 +1,4 @@
-// Tests of tools/campaign/json_document.cpp: syntax errors and repeated keys.
+// Tests of tools/campaign/json_document.cpp: syntax errors, numbers out of range and repeated keys.
 #include "tools/campaign/json_document.hpp"
 
 #include <doctest/doctest.h>
@@ -12,6 +12,15 @@ TEST_CASE("a syntax error names the file and the line") {
   CHECK(errors[0].file == "c.json");
   CHECK(errors[0].value == "(not valid JSON)");
   CHECK(errors[0].allowed.find("line 3") != std::string::npos);
+}
+
+TEST_CASE("a number beyond a double's range is an error, not an exception (found by the fuzzer)") {
+  std::vector<ValidationError> errors;
+  CHECK_FALSE(parse_json_document("{\"hs_m\": 1E+4444}", "c.json", errors).has_value());
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0].file == "c.json");
+  CHECK(errors[0].value == "(number out of range)");
+  CHECK(errors[0].allowed.find("1E+4444") != std::string::npos);
 }
 
 TEST_CASE("a repeated key is an error at its JSON path") {

@@ -185,6 +185,11 @@ TEST_CASE("ctvsim bem: a bottom-mounted cylinder needs a finite depth and takes 
   CHECK(deep_code == 2);
   CHECK(deep_err.find("deep.json: /bodies/1/mesh/bottom_mounted: true; allowed: false in infinite depth") !=
         std::string::npos);
+  // A number beyond a double's range is reported as invalid JSON (nlohmann throws out_of_range).
+  write_text(work / "huge.json", "{\"water_depth_m\": 1E+4444}");
+  const auto [huge_code, huge_err] = run_bem(work, "huge.json");
+  CHECK(huge_code == 2);
+  CHECK(huge_err.find("huge.json: not valid JSON") != std::string::npos);
   CHECK_FALSE(fs::exists(work / "out"));
   fs::remove_all(work);
 }
