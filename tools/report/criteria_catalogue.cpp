@@ -11,27 +11,33 @@ namespace {
 using engine::RunCriteria;
 
 const std::array<Quantity, 3> kCriteria{{
-    {"friction", "Friction Gamma_f", DisplayUnit::percent, [](const RunCriteria& c) { return c.friction; }},
-    {"roll_rms_deg", "Roll RMS Gamma_r", DisplayUnit::degrees, [](const RunCriteria& c) { return c.roll_rms_deg; }},
-    {"lateral", "Lateral Gamma_l", DisplayUnit::percent, [](const RunCriteria& c) { return c.lateral; }},
+    {"friction", "Friction Gamma_f", "friction", DisplayUnit::percent, [](const RunCriteria& c) { return c.friction; }},
+    {"roll_rms_deg", "Roll RMS Gamma_r", "roll", DisplayUnit::degrees,
+     [](const RunCriteria& c) { return c.roll_rms_deg; }},
+    {"lateral", "Lateral Gamma_l", "lateral", DisplayUnit::percent, [](const RunCriteria& c) { return c.lateral; }},
 }};
 
 const std::array<Quantity, 12> kFigures{{
-    {"friction_carbon_trust", "Friction, Carbon Trust form", DisplayUnit::percent,
+    {"friction_carbon_trust", "Friction, Carbon Trust form", "carbon-trust", DisplayUnit::percent,
      [](const RunCriteria& c) { return c.friction_carbon_trust; }},
-    {"waves", "Zero up-crossing waves", DisplayUnit::count, [](const RunCriteria& c) { return double(c.waves); }},
-    {"slip_events", "Slip events", DisplayUnit::count, [](const RunCriteria& c) { return double(c.slip_events); }},
-    {"slips_over_threshold", "Slips over threshold", DisplayUnit::count,
+    {"waves", "Zero up-crossing waves", "waves", DisplayUnit::count,
+     [](const RunCriteria& c) { return double(c.waves); }},
+    {"slip_events", "Slip events", "slips", DisplayUnit::count,
+     [](const RunCriteria& c) { return double(c.slip_events); }},
+    {"slips_over_threshold", "Slips over threshold", "large-slips", DisplayUnit::count,
      [](const RunCriteria& c) { return double(c.slips_over_threshold); }},
-    {"max_slip_m", "Largest slip", DisplayUnit::metres, [](const RunCriteria& c) { return c.max_slip_m; }},
-    {"total_slid_m", "Total slid distance", DisplayUnit::metres, [](const RunCriteria& c) { return c.total_slid_m; }},
-    {"stick_fraction", "Stick time", DisplayUnit::percent, [](const RunCriteria& c) { return c.stick_fraction; }},
-    {"contact_losses", "Contact losses", DisplayUnit::count,
+    {"max_slip_m", "Largest slip", "max-slip", DisplayUnit::metres, [](const RunCriteria& c) { return c.max_slip_m; }},
+    {"total_slid_m", "Total slid distance", "slid", DisplayUnit::metres,
+     [](const RunCriteria& c) { return c.total_slid_m; }},
+    {"stick_fraction", "Stick time", "stick", DisplayUnit::percent,
+     [](const RunCriteria& c) { return c.stick_fraction; }},
+    {"contact_losses", "Contact losses", "losses", DisplayUnit::count,
      [](const RunCriteria& c) { return double(c.contact_losses); }},
-    {"mean_normal_N", "Mean normal force", DisplayUnit::newtons, [](const RunCriteria& c) { return c.mean_normal_N; }},
-    {"heave_rms_m", "Heave RMS", DisplayUnit::metres, [](const RunCriteria& c) { return c.heave_rms_m; }},
-    {"pitch_rms_deg", "Pitch RMS", DisplayUnit::degrees, [](const RunCriteria& c) { return c.pitch_rms_deg; }},
-    {"sway_reaction_rms_N", "Sway lock reaction RMS", DisplayUnit::newtons,
+    {"mean_normal_N", "Mean normal force", "normal", DisplayUnit::newtons,
+     [](const RunCriteria& c) { return c.mean_normal_N; }},
+    {"heave_rms_m", "Heave RMS", "heave", DisplayUnit::metres, [](const RunCriteria& c) { return c.heave_rms_m; }},
+    {"pitch_rms_deg", "Pitch RMS", "pitch", DisplayUnit::degrees, [](const RunCriteria& c) { return c.pitch_rms_deg; }},
+    {"sway_reaction_rms_N", "Sway lock reaction RMS", "sway", DisplayUnit::newtons,
      [](const RunCriteria& c) { return c.sway_reaction_rms_N; }},
 }};
 

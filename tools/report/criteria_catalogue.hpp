@@ -18,10 +18,11 @@ enum class DisplayUnit {
   count         // a plain number
 };
 
-// One summarised quantity: its JSON key, its label, its unit and how to read it from a run.
+// One summarised quantity: its JSON key, its labels, its unit and how to read it from a run.
 struct Quantity {
   const char* key;                                   // JSON and CSV key (the RunCriteria field name)
   const char* label;                                 // human label, e.g. "Friction Gamma_f"
+  const char* short_name;                            // one word used in tables, e.g. "friction"
   DisplayUnit unit;
   double (*value)(const engine::RunCriteria&);       // the per-run value in SI or as a fraction
 };

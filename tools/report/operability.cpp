@@ -2,9 +2,7 @@
 #include "tools/report/operability.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <set>
 #include <tuple>
@@ -39,13 +37,11 @@ std::string group_label(const GroupKey& key) {
 // The sea state's height: Hs, or H for regular waves.
 double height_of(const engine::SeaStateSpec& sea) { return sea.regular ? sea.height_m : sea.hs_m; }
 
-// The criterion's name in one word, from its label ("Lateral Gamma_l" -> "lateral").
+// The criterion's one-word name used in tables ("lateral"), or KEY itself when KEY is no criterion.
 std::string criterion_word(const std::string& key) {
   for (const Quantity& q : criteria_quantities()) {
     if (key == q.key) {
-      std::string word(q.label, std::strcspn(q.label, " "));
-      std::transform(word.begin(), word.end(), word.begin(), [](unsigned char ch) { return std::tolower(ch); });
-      return word;
+      return q.short_name;
     }
   }
   return key;
