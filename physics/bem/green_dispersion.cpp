@@ -1,10 +1,11 @@
 #include "physics/bem/green_dispersion.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "physics/waves/dispersion.hpp"
 
 namespace ctvsim::bem {
 
@@ -13,21 +14,9 @@ double propagating_wavenumber(double wavenumber_K_1_m, double depth_m) {
     throw std::invalid_argument("propagating_wavenumber: need finite K > 0 and depth > 0, got K = " +
                                 std::to_string(wavenumber_K_1_m) + " 1/m, h = " + std::to_string(depth_m) + " m");
   }
-  // Solve x tanh x = kappa (x = k0 h) by Newton from x = max(kappa, sqrt(kappa)), above the root,
-  // where x tanh x is convex, so the iterates decrease monotonically to the root.
-  const double kappa = wavenumber_K_1_m * depth_m;
-  double x = std::max(kappa, std::sqrt(kappa));
-  for (int iteration = 0; iteration < 100; ++iteration) {
-    const double t = std::tanh(x);
-    const double f = x * t - kappa;
-    const double df = t + x * (1.0 - t * t);
-    const double step = f / df;
-    x -= step;
-    if (std::abs(step) <= 1e-15 * x) {
-      break;
-    }
-  }
-  return x / depth_m;
+  // K = omega^2/g: the dispersion relation of omega = sqrt(K g) in water of depth h.
+  const waves::Water water{.depth_m = depth_m};
+  return waves::wavenumber_rad_m(std::sqrt(wavenumber_K_1_m * water.gravity_m_s2), water);
 }
 
 std::vector<double> evanescent_wavenumbers(double wavenumber_K_1_m, double depth_m, int count) {

@@ -5,7 +5,8 @@
 
 namespace ctvsim::bem {
 
-// k0 (1/m) with k0 tanh(k0 h) = K for K = omega^2/g > 0 (1/m) and depth h > 0 (m).
+// k0 (1/m) with k0 tanh(k0 h) = K for K = omega^2/g > 0 (1/m) and depth h > 0 (m), by
+// waves::wavenumber_rad_m (relative residual <= 1e-13).
 // @throws std::invalid_argument unless K and h are finite and > 0.
 double propagating_wavenumber(double wavenumber_K_1_m, double depth_m);
 

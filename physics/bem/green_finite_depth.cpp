@@ -13,6 +13,7 @@
 #include "physics/bem/green_dispersion.hpp"
 #include "physics/bem/green_infinite_depth.hpp"
 #include "physics/bem/green_interpolation.hpp"
+#include "physics/waves/dispersion.hpp"
 #include "physics/waves/quadrature.hpp"
 
 namespace ctvsim::bem {
@@ -165,7 +166,7 @@ FiniteDepthGreen::FiniteDepthGreen(Regime regime, double omega_rad_s, double dep
                                   " m/s^2");
     }
     K_1_m_ = omega_rad_s * omega_rad_s / gravity_m_s2;
-    k0_1_m_ = propagating_wavenumber(K_1_m_, h_m_);
+    k0_1_m_ = waves::wavenumber_rad_m(omega_rad_s, waves::Water{.depth_m = h_m_, .gravity_m_s2 = gravity_m_s2});
   }
   if (regime == Regime::kInfiniteFrequency) {
     images_ = {{{0.0, -1.0}, {-h_m_, 1.0}}};

@@ -1,28 +1,14 @@
-// Incident-wave potential and the finite-depth dispersion relation omega^2 = g k tanh(k h).
+// Incident-wave potential; its wavenumber from the dispersion relation omega^2 = g k tanh(k h) of physics/waves.
 #include "physics/bem/incident_wave.hpp"
 
 #include <cmath>
-#include <stdexcept>
+
+#include "physics/waves/dispersion.hpp"
 
 namespace ctvsim::bem {
 
 double wavenumber_1_m(double omega, double depth_m, double g) {
-  if (!(omega > 0.0) || !(depth_m > 0.0) || !(g > 0.0)) {
-    throw std::invalid_argument("wavenumber: omega, depth and gravity must be > 0");
-  }
-  const double k_deep = omega * omega / g;
-  if (!std::isfinite(depth_m) || k_deep * depth_m > 20.0) return k_deep;
-  // Newton on f(k) = k tanh(k h) - K from the shallow-water guess.
-  double k = std::max(omega / std::sqrt(g * depth_m), k_deep);
-  for (int iteration = 0; iteration < 100; ++iteration) {
-    const double t = std::tanh(k * depth_m);
-    const double f = k * t - k_deep;
-    const double df = t + k * depth_m * (1.0 - t * t);
-    const double step = f / df;
-    k -= step;
-    if (std::abs(step) <= 1e-15 * k) break;
-  }
-  return k;
+  return waves::wavenumber_rad_m(omega, waves::Water{.depth_m = depth_m, .gravity_m_s2 = g});
 }
 
 IncidentWave::IncidentWave(double omega, double heading_rad, double depth_m, double g)

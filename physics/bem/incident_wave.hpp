@@ -8,8 +8,8 @@
 
 namespace ctvsim::bem {
 
-// The wavenumber k (1/m) of omega (rad/s) in depth_m (+infinity: k = omega^2 / g).
-// @throws std::invalid_argument unless omega, depth and gravity are > 0.
+// The wavenumber k (1/m) of omega (rad/s) in depth_m (+infinity: k = omega^2 / g), by waves::wavenumber_rad_m.
+// @throws std::invalid_argument unless omega and gravity are finite and > 0 and depth is > 0.
 double wavenumber_1_m(double omega_rad_s, double depth_m, double gravity_m_s2);
 
 // A regular incident wave of unit amplitude (1 m).
