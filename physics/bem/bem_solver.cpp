@@ -1,9 +1,9 @@
 // Radiation and diffraction solves, forces, and the Haskind cross-check.
 #include "physics/bem/bem_solver.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -38,23 +38,17 @@ Eigen::MatrixXcd integrate_on_modes(const PanelModel& model, const Eigen::Matrix
 // Body potentials from the extended Green identity for the right-hand sides rhs (all rows x columns:
 // -int G V_n for a given normal velocity V_n, or 4 pi phi_0 for the total diffraction potential).
 // Unknowns: phi on the body panels and source strengths mu on the lid panels; rows: the body
-// points, and u = 0 at the lid points, where u is the Green-identity field plus the lid sources.
-Eigen::MatrixXcd solve_potential(const InfluenceMatrices& influence, Eigen::Index n_body, const Eigen::MatrixXcd& rhs) {
+// points, and F + (16 pi^2 / K) mu = 0 at the lid points (F: the interior field of the Green
+// identity plus the lid sources, K = omega^2 / g).
+Eigen::MatrixXcd solve_potential(const InfluenceMatrices& influence, Eigen::Index n_body, double K_1_m,
+                                 const Eigen::MatrixXcd& rhs) {
   const Eigen::Index rows = influence.dipole.rows();
   Eigen::MatrixXcd system(rows, rows);
   system.leftCols(n_body) = -influence.dipole;
   system.topLeftCorner(n_body, n_body).diagonal().array() += 2.0 * std::numbers::pi;
   system.rightCols(rows - n_body) = -4.0 * std::numbers::pi * influence.lid_source;
+  system.bottomRightCorner(rows - n_body, rows - n_body).diagonal().array() -= 16.0 * std::numbers::pi * std::numbers::pi / K_1_m;
   return Eigen::PartialPivLU<Eigen::MatrixXcd>(system).solve(rhs).topRows(n_body);
-}
-
-// Depth (m) of the deepest lid panel of the model, 0 without lids.
-double deepest_lid_m(const PanelModel& model) {
-  double depth = 0.0;
-  for (std::size_t i = model.body_panel_count; i < model.panels.size(); ++i) {
-    depth = std::max(depth, -model.panels[i].centroid_m.z());
-  }
-  return depth;
 }
 
 }  // namespace
@@ -76,16 +70,11 @@ FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headin
 
 FrequencyResult BemSolver::solve_with(const GreenFunction& green, double omega,
                                       const std::vector<double>& headings_rad) const {
-  // The lid of this frequency: raised to kLidLayerKd / K where it lies deeper, so that the layer
-  // between it and the free surface cannot resonate.
-  const double max_lid_depth_m = kLidLayerKd * settings_.gravity_m_s2 / (omega * omega);
-  PanelModel raised_lid;
-  if (deepest_lid_m(model_) > max_lid_depth_m) {
-    BemSettings raised = settings_;
-    raised.lid.max_depth_m = max_lid_depth_m;
-    raised_lid = build_panel_model(bodies_, raised, true);
-  }
-  const PanelModel& model = raised_lid.panels.empty() ? model_ : raised_lid;
+  // The lids of this frequency: panels refined in short waves (LidSpec::wavenumber_K_1_m).
+  const double K_1_m = omega * omega / settings_.gravity_m_s2;
+  BemSettings at_frequency = settings_;
+  at_frequency.lid.wavenumber_K_1_m = K_1_m;
+  const PanelModel model = settings_.remove_irregular_frequencies ? build_panel_model(bodies_, at_frequency, true) : model_;
   const double rho = settings_.water_density_kg_m3;
   const auto n_body = static_cast<Eigen::Index>(model.body_panel_count);
   const int modes = model.mode_count;
@@ -117,7 +106,7 @@ FrequencyResult BemSolver::solve_with(const GreenFunction& green, double omega,
   }
   const Eigen::MatrixXcd phi_incident = rhs.block(0, modes, n_body, n_heading) / (4.0 * std::numbers::pi);
   const auto t1 = Clock::now();
-  const Eigen::MatrixXcd phi = solve_potential(influence, n_body, rhs);
+  const Eigen::MatrixXcd phi = solve_potential(influence, n_body, K_1_m, rhs);
   r.solve_s = seconds_since(t1);
   r.radiation_potential = phi.leftCols(modes);
   r.scattered_potential = phi.rightCols(n_heading) - phi_incident;  // total minus incident
@@ -147,6 +136,7 @@ Eigen::MatrixXd BemSolver::limit_added_mass_with(const GreenFunction& green) con
   const PanelModel& model = model_no_lid_;
   const InfluenceMatrices influence = assemble_influence(model, green);
   const Eigen::MatrixXcd phi = solve_potential(influence, static_cast<Eigen::Index>(model.body_panel_count),
+                                               std::numeric_limits<double>::infinity(),  // no lid rows
                                                -(influence.source * model.mode_normal.cast<std::complex<double>>()));
   return -settings_.water_density_kg_m3 * integrate_on_modes(model, phi).real();
 }

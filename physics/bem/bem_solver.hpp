@@ -2,24 +2,25 @@
 //
 // Formulation (as WAMIT's low-order potential formulation): the potential phi on each body panel,
 // from Green's theorem collocated at panel centroids, normals n into the fluid,
-//   body point i:  2 pi phi_i - sum_j phi_j D_ij - 4 pi sum_l mu_l E_il = b_i
-//   lid point l:          - sum_j phi_j D_lj - 4 pi sum_m mu_m E_lm = b_l
+//   body point i:  2 pi phi_i - sum_j phi_j D_ij - 4 pi sum_l mu_l E_il                 = b_i
+//   lid point l:          - sum_j phi_j D_lj - 4 pi sum_m mu_m E_lm - (16 pi^2 / K) mu_l = b_l
 // with D_ij = int_Sj dG/dn_xi dS and S_ij = int_Sj G dS over body panels, E_il = int_Sl G dS over
-// the lid panels (just below the interior free surface), mu the lid source strengths. Radiation:
-// b = - sum_j S_ij V_n,j for the mode's normal velocity V_n. Diffraction is solved for the total
-// potential phi_0 + phi_s (WAMIT's ISCATT = 0): V_n = 0 and b = 4 pi phi_0 at the collocation point,
-// from Green's identity of the incident wave over the body's interior (-2 pi phi_0 on the body,
-// -4 pi phi_0 inside). It converges faster in short waves than the scattered-potential form
-// (b = sum_j S_ij dphi_0/dn_j, the source-weighted normal derivative of the incident wave), and is
-// the discretisation WAMIT's reference runs use (docs/bem.md, "Measured"). The field
-// u = (1/4 pi) int (phi dG/dn - G V_n) + int mu G then vanishes on the body's inner side and on the
-// lid, so below the lid u = 0 (Dirichlet problem, no eigenvalues), hence mu = 0 and phi is the
-// unique exterior solution at every frequency: the irregular frequencies are removed (an extended
-// boundary-integral equation in the spirit of Kleinman 1982 and Lee, Newman & Zhu 1996). The thin
-// layer between the lid (depth d) and z = 0 has eigenfunctions sinh(kappa (z + d)) psi(x, y) with
-// tanh(kappa d) = kappa / K, i.e. resonances for every K > 1 / d, and its system degrades already
-// as K d nears 1: at each frequency the lid is raised to d = kLidLayerKd / K where it lies deeper
-// (short waves; a shallow lid costs accuracy in long waves, docs/bem.md).
+// the lid panels (on the interior free surface z = 0 inside the waterline), mu the lid source
+// strengths, K = omega^2 / g. Radiation: b = - sum_j S_ij V_n,j for the mode's normal velocity V_n.
+// Diffraction is solved for the total potential phi_0 + phi_s (WAMIT's ISCATT = 0): V_n = 0 and
+// b = 4 pi phi_0 at the collocation point, from Green's identity of the incident wave over the
+// body's interior (-2 pi phi_0 on the body, -4 pi phi_0 inside). It converges faster in short waves
+// than the scattered-potential form (b = sum_j S_ij dphi_0/dn_j), and is the discretisation
+// WAMIT's reference runs use (docs/bem.md, "Measured").
+// Irregular frequencies (an extended boundary-integral equation after Lee, Newman & Zhu 1996,
+// WAMIT IRR = 1): the field F = int (phi dG/dn - G V_n) + 4 pi int mu G (+ 4 pi phi_0) vanishes on
+// the body's inner side (body rows). A source sheet on z = 0 makes (dF/dz - K F) jump by
+// 16 pi^2 mu there (G ~ 2 / r on the free surface), all else satisfying the free-surface condition,
+// so the lid rows, F = -(16 pi^2 / K) mu, make dF/dz = 0 on the lid: inside the body F solves a
+// Laplace problem with F = 0 on the hull and dF/dz = 0 on the lid, which has no eigenvalues, so
+// F = 0, mu = 0 and phi is the unique exterior solution at every frequency. The lid term scales with
+// K: in long waves (no irregular frequencies) mu ~ K times the interior field's discretisation
+// error, so the lid leaves phi nearly as without it; in short waves it tends to a Dirichlet lid.
 // Dense complex LU (Eigen PartialPivLU), all right-hand sides at once.
 // Conventions follow WAMIT: time factor e^{+i omega t}, modes about each body's mesh origin,
 // A_jk - i B_jk / omega = -rho int phi_k n_j dS, X_j = i omega rho int (phi_0 + phi_s) n_j dS for
@@ -37,9 +38,6 @@
 #include "physics/bem/panel_model.hpp"
 
 namespace ctvsim::bem {
-
-// The largest K d of the lid (K = omega^2 / g, d its depth below the free surface).
-inline constexpr double kLidLayerKd = 0.2;
 
 // Everything the solver finds at one wave frequency (modes: 6 per moving body, in body order).
 struct FrequencyResult {
@@ -86,7 +84,8 @@ class BemSolver {
 
   const std::vector<BemBody>& bodies() const { return bodies_; }
   const BemSettings& settings() const { return settings_; }
-  // The panel model with lids at their nominal depth (raised per frequency in short waves).
+  // The panel model (body panels, then the lids at their nominal panel size when the settings ask
+  // for them; solve() refines the lid panels in short waves).
   const PanelModel& model() const { return model_; }
   int mode_count() const { return model_.mode_count; }
 

@@ -5,8 +5,41 @@
 #include <vector>
 
 #include "physics/bem/rankine_panel.hpp"
+#include "physics/waves/quadrature.hpp"
 
 namespace ctvsim::bem {
+namespace {
+
+// Integral of the smooth part of the Green function over a flat panel for the field point x, by
+// Duffy's transform of the triangles that x's foot on the panel's plane forms with each edge
+// (signed, so that feet outside the panel work too): xi = q + t (a + s (b - a)), dS = t |a x b| ds dt,
+// n x n Gauss-Legendre in s and t. The factor t removes the logarithmic singularity of the smooth
+// part at x, z = zeta = 0 (lid panels on the free surface).
+std::complex<double> smooth_source_duffy(const PanelGeometry& panel, const Eigen::Vector3d& x, const GreenFunction& green) {
+  static const waves::QuadratureRule rule = waves::gauss_legendre(6);
+  const Eigen::Vector3d offset = x - panel.centroid_m;
+  const Eigen::Vector2d q(offset.dot(panel.axis_1), offset.dot(panel.axis_2));
+  const Eigen::Vector3d foot = x - offset.dot(panel.normal) * panel.normal;
+  std::complex<double> sum = 0.0;
+  for (int k = 0; k < panel.vertex_count; ++k) {
+    const Eigen::Vector2d a = panel.local_vertex_m[static_cast<std::size_t>(k)] - q;
+    const Eigen::Vector2d b = panel.local_vertex_m[static_cast<std::size_t>((k + 1) % panel.vertex_count)] - q;
+    const double jacobian = a.x() * b.y() - a.y() * b.x();  // twice the signed triangle area
+    if (jacobian == 0.0) continue;
+    for (std::size_t it = 0; it < rule.nodes.size(); ++it) {
+      const double t = 0.5 * (1.0 + rule.nodes[it]);
+      for (std::size_t is = 0; is < rule.nodes.size(); ++is) {
+        const double u = 0.5 * (1.0 + rule.nodes[is]);
+        const Eigen::Vector2d local = t * (a + u * (b - a));
+        const Eigen::Vector3d xi = foot + local.x() * panel.axis_1 + local.y() * panel.axis_2;
+        sum += 0.25 * rule.weights[it] * rule.weights[is] * t * jacobian * green.smooth_part(xi, x).value_1_m;
+      }
+    }
+  }
+  return sum;
+}
+
+}  // namespace
 
 InfluenceMatrices assemble_influence(const PanelModel& model, const GreenFunction& green, double near_ratio) {
   const auto rows = static_cast<Eigen::Index>(model.panels.size());
@@ -48,7 +81,9 @@ InfluenceMatrices assemble_influence(const PanelModel& model, const GreenFunctio
                                                           : panel.area_m2 * d.dot(panel.normal) / (d2 * std::sqrt(d2)));
       }
       std::complex<double> smooth_source = 0.0, smooth_dipole = 0.0;
-      if ((x - panel.centroid_m).squaredNorm() < near2) {
+      if (lid_column && (x - panel.centroid_m).squaredNorm() < near2) {
+        smooth_source = smooth_source_duffy(panel, x, green);
+      } else if ((x - panel.centroid_m).squaredNorm() < near2) {
         for (int q = 0; q < panel.gauss_count; ++q) {
           const GreenSmoothPart s = green.smooth_part(panel.gauss_point_m[static_cast<std::size_t>(q)], x);
           const double w = panel.gauss_weight_m2[static_cast<std::size_t>(q)];

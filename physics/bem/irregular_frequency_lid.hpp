@@ -2,8 +2,6 @@
 // equation: Kleinman 1982; Lee, Newman & Zhu 1996; WAMIT IRR = 1; Capytaine's lid).
 #pragma once
 
-#include <limits>
-
 #include <Eigen/Dense>
 
 #include "physics/bem/panel_mesh.hpp"
@@ -12,19 +10,24 @@ namespace ctvsim::bem {
 
 // How the lid is built.
 struct LidSpec {
-  double panel_size_m = 0.0;     // target lid panel size (m); <= 0: twice the mean waterline edge length
-  double depth_fraction = 1.0;   // the lid lies depth_fraction lid panel sizes below the free surface
-                                 // (at most 0.4 of the body's depth), inside the body's section there
-  double max_depth_m = std::numeric_limits<double>::infinity();  // and at most this deep (m): the
-                                 // solver keeps K * depth <= kLidLayerKd at each frequency (bem_solver.hpp)
+  double panel_size_m = 0.0;      // nominal lid panel size (m); <= 0: twice the mean waterline edge length
+  double wavenumber_K_1_m = 0.0;  // > 0: the frequency's K = omega^2 / g (1/m); panels then no larger
+                                  // than 1/kLidPanelsPerWavelength of 2 pi / K, nor (unless nominal)
+                                  // smaller than half the mean waterline edge
 };
 
-// The lid inside the waterline of a wetted body mesh in the world frame: for each waterline loop
-// not inside another loop of the same mesh, a polar grid at the lid depth from the loop's area
-// centroid out to the body's section there (holes: from the inner wall), panels normal +z.
+// Lid panels per deep-water wavelength 2 pi / K in short waves (docs/bem.md: the truncated
+// cylinder's B symmetric within 1e-3 at 0.49 s, 8 panels per wavelength on the body).
+inline constexpr double kLidPanelsPerWavelength = 10.0;
+
+// The lid of a wetted body mesh in the world frame: panels covering the interior free surface
+// (z = 0, inside the waterline), normals +z, for each waterline loop not inside another loop of
+// the same mesh: round loops and rings (a loop with one hole, covered from the inner wall) get a
+// polar grid about the loop's area centroid; slender loops (radii of gyration about the principal
+// axes differing by more than 1.5 times, a demi-hull) get strips across the long axis.
 // Empty if the mesh has no waterline.
-// @throws std::invalid_argument if a waterline loop is not closed or a region is not star-shaped
-// about its centroid (the polar lid cannot cover it).
+// @throws std::invalid_argument if a waterline loop is not closed, a round region is not
+// star-shaped about its centroid or a slender one has a section of more than one interval.
 PanelMesh make_irregular_frequency_lid(const PanelMesh& body_world, const LidSpec& spec);
 
 }  // namespace ctvsim::bem
