@@ -1,6 +1,7 @@
 // The committed paper-case databases (campaigns/hydro/ctv25_*) against a coarse recomputation of the
-// same geometry with the panel solver and against their run files' hydrostatics, the committed mesh
-// against Table 1's hydrostatics, and the run files against the vessel and landing files.
+// same geometry with the panel solver, against their run files' hydrostatics and against the
+// far-field energy relation between damping and excitation, the committed mesh against Table 1's
+// hydrostatics, and the run files against the vessel and landing files.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -19,6 +20,7 @@
 #include "physics/bem/hydrostatics.hpp"
 #include "physics/hydro/database.hpp"
 #include "physics/hydro/wamit_reader.hpp"
+#include "physics/waves/dispersion.hpp"
 
 namespace {
 
@@ -191,10 +193,10 @@ TEST_CASE("paper CTV + pile database: a coarse recomputation agrees with the com
     for (std::size_t iw = 0; iw < committed.omega_rad_s.size(); ++iw) m = std::max(m, std::abs(value(iw)));
     return m;
   };
-  // Tolerance: 6% of each coefficient's largest magnitude over frequency. The mesh-C vs committed
-  // differences measured at these frequencies (docs/paper-case/hydro.md) are at most 5.0% (B11 at
-  // 2.2 rad/s), the others below 3%.
-  constexpr double kTolerance = 0.06;
+  // Tolerance: 5% of each coefficient's largest magnitude over frequency. The mesh-C vs committed
+  // differences measured at these frequencies (docs/paper-case/hydro.md) are at most 3.7% (beam-sea
+  // |X4| at 2.2 rad/s) and 2.1% (A55 at 2.2 rad/s), the others below 1%.
+  constexpr double kTolerance = 0.05;
   // A wave period of the lowest pitch-heave response region and one at the heave/pitch resonance.
   for (const double omega : {1.0, 2.2}) {
     CAPTURE(omega);
@@ -214,5 +216,44 @@ TEST_CASE("paper CTV + pile database: a coarse recomputation agrees with the com
     const double x4_scale = max_over([&](std::size_t k) { return committed.excitation->value[k](3, ib_beam); });
     CHECK(std::abs(std::abs(r.excitation(3, 1)) - std::abs(committed.excitation->value[iw](3, ib_beam))) <
           kTolerance * x4_scale);
+  }
+}
+
+// Newman (1962): the power a mode radiates to infinity is the damping's, so
+// B_jj = k / (8 pi rho g C_g) int_0^2pi |X_j(beta)|^2 dbeta (C_g the group velocity), for the vessel
+// alone and with the fixed pile alike (both symmetric about y = 0: twice the integral over the
+// committed 0-180 deg, trapezoidal at 15 deg). An independent check of the radiation against the
+// diffraction solution. Measured on the committed files (docs/paper-case/hydro.md), up to
+// 2.4 rad/s: heave, roll, pitch within 0.4% of each B_jj's largest value over frequency, surge,
+// sway, yaw within 2.0%; session 2's files (a lid 0.6 m under the surface) missed heave by 15%.
+TEST_CASE("paper databases: damping and far-field excitation satisfy the energy relation") {
+  for (const std::string name : {"ctv25_alone", "ctv25_pile"}) {
+    CAPTURE(name);
+    const ctvsim::hydro::HydroDatabase db = ctvsim::hydro::read_wamit(kHydroDir + name);
+    REQUIRE(db.excitation.has_value());
+    REQUIRE(db.beta_rad.size() == 13u);
+    REQUIRE(std::abs(db.beta_rad.back() - db.beta_rad.front() - std::numbers::pi) < 1e-9);
+    const ctvsim::waves::Water water{db.depth_m, db.g_m_s2};
+    for (int dof = 0; dof < 6; ++dof) {
+      CAPTURE(dof);
+      double scale = 0.0;
+      for (const Eigen::MatrixXd& b : db.damping) scale = std::max(scale, b(dof, dof));
+      const double tolerance = dof == 2 || dof == 3 || dof == 4 ? 0.01 : 0.025;
+      for (std::size_t iw = 0; iw < db.omega_rad_s.size(); ++iw) {
+        const double omega = db.omega_rad_s[iw];
+        if (omega > 2.4 + 1e-9) continue;
+        CAPTURE(omega);
+        const double k = ctvsim::waves::wavenumber_rad_m(omega, water), kh = k * db.depth_m;
+        const double group_velocity = omega / (2.0 * k) * (1.0 + 2.0 * kh / std::sinh(2.0 * kh));
+        double integral = 0.0;
+        for (std::size_t ib = 0; ib + 1 < db.beta_rad.size(); ++ib) {
+          const double x0 = std::norm(db.excitation->value[iw](dof, static_cast<Eigen::Index>(ib)));
+          const double x1 = std::norm(db.excitation->value[iw](dof, static_cast<Eigen::Index>(ib + 1)));
+          integral += 0.5 * (x0 + x1) * (db.beta_rad[ib + 1] - db.beta_rad[ib]);
+        }
+        const double far_field = k / (8.0 * std::numbers::pi * db.rho_kg_m3 * db.g_m_s2 * group_velocity) * 2.0 * integral;
+        CHECK(std::abs(far_field - db.damping[iw](dof, dof)) <= tolerance * scale);
+      }
+    }
   }
 }
