@@ -1,10 +1,12 @@
 // `ctvsim hydro info|irf|rao`: inspects a hydrodynamic database (WAMIT files given by prefix).
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -45,7 +47,8 @@ struct HydroArgs {
   std::vector<double> cog_m;
   std::vector<double> gyration_m;
   std::vector<int> free_dofs;
-  std::optional<double> heading_deg;
+  std::vector<double> headings_deg;
+  std::string plot_dof;
   std::optional<double> k33, k44, k55, k35;
 };
 
@@ -225,7 +228,76 @@ void run_irf(const HydroArgs& args) {
   }
 }
 
-// Prints the RAOs of the free DOFs (amplitude and phase) and their natural frequencies.
+// The RAOs of the free DOFs at one wave heading.
+struct HeadingRaos {
+  double heading_deg = 0.0;          // waves coming from, relative to the bow, deg, wrapped to [0, 360)
+  double beta_rad = 0.0;             // WAMIT propagation angle, rad
+  std::vector<hydro::Vector6cd> x;   // per database frequency: complex amplitude per unit wave amplitude (m/m, rad/m)
+};
+
+// The legend text of a heading: "heading 90 deg (beam)"; head, beam and following seas named.
+std::string heading_label(double heading_deg) {
+  const auto at = [heading_deg](double h) { return std::abs(heading_deg - h) < 1e-9; };
+  std::string label = fmt::format("heading {:g} deg", heading_deg);
+  if (at(0.0)) label += " (head)";
+  if (at(90.0) || at(270.0)) label += " (beam)";
+  if (at(180.0)) label += " (following)";
+  return label;
+}
+
+// "heading 0 deg" or "headings 0, 45, 90 deg" for the figure titles.
+std::string headings_text(const std::vector<HeadingRaos>& raos) {
+  std::string list;
+  for (const auto& r : raos) list += fmt::format("{}{:g}", list.empty() ? "" : ", ", r.heading_deg);
+  return fmt::format("{} {} deg", raos.size() > 1 ? "headings" : "heading", list);
+}
+
+// "14 m depth", "infinite depth" or nothing (depth unknown), for the figure titles.
+std::string depth_text(double depth_m) {
+  if (std::isinf(depth_m)) return ", infinite depth";
+  if (std::isnan(depth_m)) return "";
+  return fmt::format(", {:g} m depth", depth_m);
+}
+
+// The 0-based index of the DOF named NAME ("surge" .. "yaw").
+int dof_index(const std::string& name) {
+  for (int d = 0; d < hydro::kDofCount; ++d) {
+    if (name == hydro::dof_name(d)) return d;
+  }
+  throw std::invalid_argument("unknown DOF '" + name + "' (surge, sway, heave, roll, pitch or yaw)");
+}
+
+// The amplitude and phase of the free DOFs of X as JSON: {"heave": {"amplitude_m_per_m": [...], "phase_deg": [...]}, ...}.
+json rao_json(const std::vector<hydro::Vector6cd>& x, const hydro::DofMask& free) {
+  json dofs;
+  for (int d = 0; d < hydro::kDofCount; ++d) {
+    if (!free[static_cast<std::size_t>(d)]) continue;
+    json amp = json::array(), ph = json::array();
+    for (const auto& v : x) {
+      amp.push_back(std::abs(v(d)));
+      ph.push_back(std::arg(v(d)) * 180.0 / kPi);
+    }
+    dofs[hydro::dof_name(d)] = {{std::string("amplitude_") + (d < 3 ? "m_per_m" : "rad_per_m"), amp}, {"phase_deg", ph}};
+  }
+  return dofs;
+}
+
+// The RAO curves of DOF D, one per heading; rotations in deg/m as the paper's Figure 6.
+std::vector<report::RaoCurve> rao_curves(const std::vector<HeadingRaos>& raos, const std::vector<double>& omega_rad_s, int d) {
+  const double to_display = d < 3 ? 1.0 : 180.0 / kPi;
+  std::vector<report::RaoCurve> curves;
+  for (const auto& r : raos) {
+    report::RaoCurve curve{heading_label(r.heading_deg), omega_rad_s, {}, {}};
+    for (const auto& v : r.x) {
+      curve.amplitude.push_back(std::abs(v(d)) * to_display);
+      curve.phase_deg.push_back(std::arg(v(d)) * 180.0 / kPi);
+    }
+    curves.push_back(std::move(curve));
+  }
+  return curves;
+}
+
+// Prints the RAOs of the free DOFs (amplitude and phase) at each heading asked for and their natural frequencies.
 void run_rao(const HydroArgs& args) {
   if (args.cog_m.size() != 3 || args.gyration_m.size() != 3) {
     throw std::invalid_argument("--cog-m and --gyration-m need three comma-separated values");
@@ -241,46 +313,81 @@ void run_rao(const HydroArgs& args) {
     if (d < 1 || d > 6) throw std::invalid_argument("--free-dofs: DOF " + std::to_string(d) + " outside 1..6");
     sys.free[static_cast<std::size_t>(d - 1)] = true;
   }
+  const int plot_dof = args.plot_dof.empty() ? -1 : dof_index(args.plot_dof);  // -1: every free DOF
+  if (plot_dof >= 0 && !sys.free[static_cast<std::size_t>(plot_dof)]) {
+    throw std::invalid_argument("--plot-dof " + args.plot_dof + " is not among the free DOFs (--free-dofs)");
+  }
   hydro::require_complete(db, args.body - 1, sys.free);
-  const double beta = args.heading_deg ? waves::propagation_angle_rad(*args.heading_deg) : body.beta_rad.front();
-  const double heading = waves::heading_deg_from_propagation(beta);
-  const auto x = hydro::response_amplitude_operators(body, sys, beta);
+  // Each heading as given, wrapped to [0, 360) deg in degrees (so 45 prints as 45), and its propagation angle.
+  std::vector<std::pair<double, double>> headings;
+  for (double h : args.headings_deg) {
+    try {
+      const double beta = waves::propagation_angle_rad(h);
+      double wrapped = std::fmod(h, 360.0) + 0.0;
+      if (wrapped < 0.0) wrapped += 360.0;
+      headings.emplace_back(wrapped < 360.0 ? wrapped : 0.0, beta);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("--heading {}: {}", h, e.what()));
+    }
+  }
+  if (headings.empty()) headings.emplace_back(waves::heading_deg_from_propagation(body.beta_rad.front()), body.beta_rad.front());
+  std::vector<HeadingRaos> raos;
+  for (const auto& [heading, beta] : headings) {
+    for (const auto& r : raos) {
+      if (std::abs(r.heading_deg - heading) < 1e-9) throw std::invalid_argument(fmt::format("--heading {:g} deg given twice (headings wrap at 360 deg)", heading));
+    }
+    try {
+      raos.push_back({heading, beta, hydro::response_amplitude_operators(body, sys, beta)});
+    } catch (const std::out_of_range& e) {
+      throw std::invalid_argument(fmt::format("--heading {:g}: {}", heading, e.what()));
+    }
+  }
   const auto wn = hydro::natural_frequencies(body, sys.mass, sys.restoring, sys.free);
-  const auto unit = [](int d) { return d < 3 ? "m_per_m" : "rad_per_m"; };
+  const bool several = raos.size() > 1;
   if (args.format == "json") {
+    // One heading: its RAOs at the top level; several: one object per heading in "headings".
     json j;
     j["source"] = db.source;
     j["body"] = args.body;
-    j["heading_deg"] = heading;
-    j["beta_deg"] = beta * 180.0 / kPi;
+    if (!several) {
+      j["heading_deg"] = raos.front().heading_deg;
+      j["beta_deg"] = raos.front().beta_rad * 180.0 / kPi;
+    }
     j["omega_rad_s"] = body.omega_rad_s;
-    json dofs, nat;
+    if (several) {
+      json headings = json::array();
+      for (const auto& r : raos) {
+        headings.push_back({{"heading_deg", r.heading_deg}, {"beta_deg", r.beta_rad * 180.0 / kPi}, {"rao", rao_json(r.x, sys.free)}});
+      }
+      j["headings"] = headings;
+    } else {
+      j["rao"] = rao_json(raos.front().x, sys.free);
+    }
+    json nat;
     for (int d = 0; d < 6; ++d) {
       if (!sys.free[static_cast<std::size_t>(d)]) continue;
-      json amp = json::array(), ph = json::array();
-      for (const auto& v : x) {
-        amp.push_back(std::abs(v(d)));
-        ph.push_back(std::arg(v(d)) * 180.0 / kPi);
-      }
-      dofs[hydro::dof_name(d)] = {{std::string("amplitude_") + unit(d), amp}, {"phase_deg", ph}};
       const auto& w = wn[static_cast<std::size_t>(d)];
       nat[hydro::dof_name(d)] = w ? json{{"omega_rad_s", *w}, {"period_s", 2.0 * kPi / *w}} : json(nullptr);
     }
-    j["rao"] = dofs;
     j["natural_frequency"] = nat;
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::string out = "omega_rad_s,period_s";
+    // One heading: one row per frequency; several: a leading heading_deg column, the headings one after the other.
+    const auto unit = [](int d) { return d < 3 ? "m_per_m" : "rad_per_m"; };
+    std::string out = several ? "heading_deg,omega_rad_s,period_s" : "omega_rad_s,period_s";
     for (int d = 0; d < 6; ++d) {
       if (sys.free[static_cast<std::size_t>(d)]) out += fmt::format(",{}_amp_{},{}_phase_deg", hydro::dof_name(d), unit(d), hydro::dof_name(d));
     }
     out += "\n";
-    for (std::size_t k = 0; k < x.size(); ++k) {
-      out += fmt::format("{:.6g},{:.6g}", body.omega_rad_s[k], 2.0 * kPi / body.omega_rad_s[k]);
-      for (int d = 0; d < 6; ++d) {
-        if (sys.free[static_cast<std::size_t>(d)]) out += fmt::format(",{:.6g},{:.5g}", std::abs(x[k](d)), std::arg(x[k](d)) * 180.0 / kPi);
+    for (const auto& r : raos) {
+      for (std::size_t k = 0; k < r.x.size(); ++k) {
+        if (several) out += fmt::format("{:.6g},", r.heading_deg);
+        out += fmt::format("{:.6g},{:.6g}", body.omega_rad_s[k], 2.0 * kPi / body.omega_rad_s[k]);
+        for (int d = 0; d < 6; ++d) {
+          if (sys.free[static_cast<std::size_t>(d)]) out += fmt::format(",{:.6g},{:.5g}", std::abs(r.x[k](d)), std::arg(r.x[k](d)) * 180.0 / kPi);
+        }
+        out += "\n";
       }
-      out += "\n";
     }
     std::fputs(out.c_str(), stdout);
     for (int d = 0; d < 6; ++d) {
@@ -292,25 +399,29 @@ void run_rao(const HydroArgs& args) {
     }
   }
   if (!args.plot.empty()) {
-    // One row per free DOF (report::rao_figure: amplitude and phase, the natural frequency marked);
-    // rotations in deg/m as the paper's Figure 6.
+    const std::string name = std::filesystem::path(db.source).filename().string() +
+                             (db.n_bodies > 1 ? fmt::format(" body {}", args.body) : std::string());
+    const auto amplitude_label = [](int d) { return fmt::format("{} [{}]", hydro::dof_name(d), d < 3 ? "m/m" : "deg/m"); };
     report::LineFigure figure;
-    figure.title = fmt::format("{} body {}: RAOs, heading {:.1f} deg", db.source, args.body, heading);
-    figure.columns = 2;
-    figure.panel_height_px = 260.0;
-    for (int d = 0; d < 6; ++d) {
-      if (!sys.free[static_cast<std::size_t>(d)]) continue;
-      const double to_display = d < 3 ? 1.0 : 180.0 / kPi;
-      report::RaoCurve curve{fmt::format("heading {:.1f} deg", heading), body.omega_rad_s, {}, {}};
-      for (const auto& v : x) {
-        curve.amplitude.push_back(std::abs(v(d)) * to_display);
-        curve.phase_deg.push_back(std::arg(v(d)) * 180.0 / kPi);
+    if (plot_dof >= 0) {
+      // The paper's Figure 5 or 6: one DOF, amplitude above phase, one curve per heading.
+      std::string dof = hydro::dof_name(plot_dof);
+      dof[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(dof[0])));
+      figure = report::rao_figure(fmt::format("{} RAO of {}{}", dof, name, depth_text(db.depth_m)), amplitude_label(plot_dof),
+                                  rao_curves(raos, body.omega_rad_s, plot_dof), wn[static_cast<std::size_t>(plot_dof)]);
+    } else {
+      // One row per free DOF (report::rao_figure: amplitude and phase, the natural frequency marked).
+      figure.title = fmt::format("{}: RAOs, {}{}", name, headings_text(raos), depth_text(db.depth_m));
+      figure.columns = 2;
+      figure.panel_height_px = 260.0;
+      for (int d = 0; d < 6; ++d) {
+        if (!sys.free[static_cast<std::size_t>(d)]) continue;
+        report::LineFigure dof =
+            report::rao_figure("", amplitude_label(d), rao_curves(raos, body.omega_rad_s, d), wn[static_cast<std::size_t>(d)]);
+        dof.panels[0].title = fmt::format("{}: amplitude", hydro::dof_name(d));
+        dof.panels[1].title = fmt::format("{}: phase", hydro::dof_name(d));
+        figure.panels.insert(figure.panels.end(), dof.panels.begin(), dof.panels.end());
       }
-      report::LineFigure dof = report::rao_figure(
-          "", fmt::format("{} [{}]", hydro::dof_name(d), d < 3 ? "m/m" : "deg/m"), {curve}, wn[static_cast<std::size_t>(d)]);
-      dof.panels[0].title = fmt::format("{}: amplitude", hydro::dof_name(d));
-      dof.panels[1].title = fmt::format("{}: phase", hydro::dof_name(d));
-      figure.panels.insert(figure.panels.end(), dof.panels.begin(), dof.panels.end());
     }
     report::write_line_figure(figure, plot_stem(args.plot));
   }
@@ -363,13 +474,19 @@ void add_hydro_command(CLI::App& app, int& exit_code) {
   rao->add_option("--cog-m", rao_args.cog_m, "Centre of gravity x,y,z in the body frame, m")->required()->delimiter(',')->expected(3);
   rao->add_option("--gyration-m", rao_args.gyration_m, "Radii of gyration rxx,ryy,rzz about G, m")->required()->delimiter(',')->expected(3);
   rao->add_option("--free-dofs", rao_args.free_dofs, "Free DOFs, 1..6 (e.g. 1,3,4,5)")->required()->delimiter(',');
-  rao->add_option("--heading", rao_args.heading_deg, "Wave heading, deg, coming from, 0 = head seas (default: the database's first)");
+  rao->add_option("--heading", rao_args.headings_deg,
+                  "Wave heading, deg, coming from, 0 = head seas; repeat or comma-separate for several (default: the database's first)")
+      ->delimiter(',');
   rao->add_option("--k33", rao_args.k33, "Heave restoring override, N/m");
   rao->add_option("--k44", rao_args.k44, "Roll restoring override, N m/rad");
   rao->add_option("--k55", rao_args.k55, "Pitch restoring override, N m/rad");
   rao->add_option("--k35", rao_args.k35, "Heave-pitch restoring override, N/rad");
   rao->add_option("--format", rao_args.format, "csv or json")->required()->check(CLI::IsMember({"csv", "json"}));
-  rao->add_option("--plot", rao_args.plot, "Plot of the RAOs (amplitude and phase per free DOF): FILE.png and FILE.svg (a .png or .svg extension given is dropped)");
+  auto* plot = rao->add_option("--plot", rao_args.plot,
+                               "Plot of the RAOs (amplitude and phase per free DOF, one curve per heading): FILE.png and FILE.svg (a .png or .svg extension given is dropped)");
+  rao->add_option("--plot-dof", rao_args.plot_dof, "Plot only this free DOF (the paper's Figures 5 and 6)")
+      ->check(CLI::IsMember({"surge", "sway", "heave", "roll", "pitch", "yaw"}))
+      ->needs(plot);
   rao->callback([&exit_code] { guarded("rao", run_rao, rao_args, exit_code); });
 }
 

@@ -1,0 +1,150 @@
+// Tests of tools/cli/command_hydro.cpp's `ctvsim hydro rao` through the built ctvsim executable on
+// the committed paper database (campaigns/hydro/ctv25_alone): several --heading values give, at
+// each heading, exactly what the single-heading call gives (CSV and JSON); --plot-dof draws one DOF;
+// bad headings and DOFs exit 2 with a message naming the option.
+#include <sys/wait.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The ctvsim executable of this build.
+fs::path ctvsim_binary() { return fs::path(CTVSIM_BINARY_DIR) / "bin" / "ctvsim"; }
+
+// A fresh empty directory under the system temporary directory.
+fs::path make_temp_dir() {
+  std::string pattern = (fs::temp_directory_path() / "ctvsim-hydro-XXXXXX").string();
+  REQUIRE(mkdtemp(pattern.data()) != nullptr);
+  return pattern;
+}
+
+// The whole content of FILE.
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The lines of TEXT.
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// What one ctvsim invocation returned.
+struct Outcome {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs `ctvsim hydro rao DATABASE <the paper CTV's mass, restoring and free DOFs> ARGS` in DIR.
+Outcome run_rao(const std::string& args, const fs::path& dir) {
+  REQUIRE_MESSAGE(fs::exists(ctvsim_binary()), "ctvsim is not built: " << ctvsim_binary());
+  const fs::path database = fs::path(CTVSIM_SOURCE_DIR) / "campaigns" / "hydro" / "ctv25_alone";
+  const std::string command = "cd '" + dir.string() + "' && '" + ctvsim_binary().string() + "' hydro rao '" +
+                              database.string() +
+                              "' --mass-kg 100000 --cog-m -1.1,0,1.0 --gyration-m 3.15,6.25,6.25 --free-dofs 1,3,4,5"
+                              " --k33 940e3 --k44 10.5e6 --k55 32.5e6 --k35 700e3 " +
+                              args + " > stdout.txt 2> stderr.txt";
+  const int status = std::system(command.c_str());
+  Outcome o;
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  o.out = read_text(dir / "stdout.txt");
+  o.err = read_text(dir / "stderr.txt");
+  return o;
+}
+
+// The image height of PNG: bytes 20-23 (IHDR), big-endian.
+std::uint32_t png_height(const std::string& png) {
+  REQUIRE(png.size() > 24);
+  std::uint32_t h = 0;
+  for (int i = 20; i < 24; ++i) h = (h << 8U) | static_cast<unsigned char>(png[static_cast<std::size_t>(i)]);
+  return h;
+}
+
+}  // namespace
+
+TEST_CASE("ctvsim hydro rao with several headings: each heading's rows equal the single-heading call's") {
+  const fs::path dir = make_temp_dir();
+  const Outcome one = run_rao("--heading 90 --format csv", dir);
+  REQUIRE_MESSAGE(one.exit_code == 0, one.err);
+  const Outcome three = run_rao("--heading 0 --heading 90,180 --format csv", dir);
+  REQUIRE_MESSAGE(three.exit_code == 0, three.err);
+  CHECK(three.err == one.err);  // the natural frequencies do not depend on the heading
+
+  const std::vector<std::string> single = lines_of(one.out), several = lines_of(three.out);
+  REQUIRE(single.size() > 30);  // header + the database's 35 frequencies
+  CHECK(single.front().rfind("omega_rad_s,period_s,surge_amp_m_per_m", 0) == 0);
+  CHECK(several.front() == "heading_deg," + single.front());
+  REQUIRE(several.size() == 1 + 3 * (single.size() - 1));
+  // The headings one after the other: 0, then 90 (equal to the single call, digit for digit), then 180.
+  const std::size_t n = single.size() - 1;
+  for (std::size_t k = 0; k < n; ++k) {
+    CAPTURE(k);
+    CHECK(several[1 + k].rfind("0,", 0) == 0);
+    CHECK(several[1 + n + k] == "90," + single[1 + k]);
+    CHECK(several[1 + 2 * n + k].rfind("180,", 0) == 0);
+  }
+
+  const Outcome one_json = run_rao("--heading 90 --format json", dir);
+  REQUIRE_MESSAGE(one_json.exit_code == 0, one_json.err);
+  const Outcome three_json = run_rao("--heading 0,90,180 --format json --plot rao_heave --plot-dof heave", dir);
+  REQUIRE_MESSAGE(three_json.exit_code == 0, three_json.err);
+  const auto j1 = nlohmann::json::parse(one_json.out), j3 = nlohmann::json::parse(three_json.out);
+  CHECK(j1["heading_deg"] == 90.0);
+  CHECK(!j3.contains("rao"));
+  REQUIRE(j3["headings"].size() == 3);
+  CHECK(j3["headings"][0]["heading_deg"] == 0.0);
+  CHECK(j3["headings"][1]["heading_deg"] == 90.0);
+  CHECK(j3["headings"][1]["beta_deg"] == j1["beta_deg"]);
+  CHECK(j3["headings"][1]["rao"] == j1["rao"]);
+  CHECK(j3["headings"][2]["heading_deg"] == 180.0);
+  CHECK(j3["headings"][0]["rao"] != j3["headings"][1]["rao"]);
+  CHECK(j3["natural_frequency"] == j1["natural_frequency"]);
+  CHECK(j3["omega_rad_s"] == j1["omega_rad_s"]);
+
+  // --plot-dof: the amplitude and phase of one DOF (two panels), lower than the four rows of all free DOFs.
+  const Outcome grid = run_rao("--heading 0,90,180 --format csv --plot grid.svg", dir);
+  REQUIRE_MESSAGE(grid.exit_code == 0, grid.err);
+  const std::string heave_png = read_text(dir / "rao_heave.png");
+  CHECK(heave_png.rfind("\x89PNG\r\n\x1a\n", 0) == 0);
+  CHECK(read_text(dir / "rao_heave.svg").find("<svg") != std::string::npos);
+  CHECK(png_height(heave_png) < png_height(read_text(dir / "grid.png")));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("ctvsim hydro rao: a bad heading or plotted DOF exits 2 naming the option") {
+  const fs::path dir = make_temp_dir();
+  const Outcome junk = run_rao("--heading 0,abc --format csv", dir);
+  CHECK(junk.exit_code == 2);
+  CHECK(junk.err.find("--heading") != std::string::npos);
+  const Outcome twice = run_rao("--heading 0 --heading 360 --format csv", dir);
+  CHECK(twice.exit_code == 2);
+  CHECK(twice.err.find("--heading 0 deg given twice") != std::string::npos);
+  CHECK(twice.out.empty());
+  const Outcome nan = run_rao("--heading nan --format json", dir);
+  CHECK(nan.exit_code == 2);
+  CHECK(nan.err.find("--heading nan: wave heading_deg must be finite") != std::string::npos);
+  const Outcome locked = run_rao("--heading 0 --format csv --plot sway --plot-dof sway", dir);
+  CHECK(locked.exit_code == 2);
+  CHECK(locked.err.find("--plot-dof sway is not among the free DOFs") != std::string::npos);
+  CHECK(!fs::exists(dir / "sway.png"));
+  const Outcome no_plot = run_rao("--heading 0 --format csv --plot-dof heave", dir);
+  CHECK(no_plot.exit_code == 2);
+  CHECK(no_plot.err.find("--plot") != std::string::npos);
+  fs::remove_all(dir);
+}
