@@ -334,7 +334,9 @@ void run_rao(const HydroArgs& args) {
   std::vector<HeadingRaos> raos;
   for (const auto& [heading, beta] : headings) {
     for (const auto& r : raos) {
-      if (std::abs(r.heading_deg - heading) < 1e-9) throw std::invalid_argument(fmt::format("--heading {:g} deg given twice (headings wrap at 360 deg)", heading));
+      if (std::abs(r.heading_deg - heading) < 1e-9) {
+        throw std::invalid_argument(fmt::format("--heading {:g} deg given twice (headings wrap at 360 deg)", heading));
+      }
     }
     try {
       raos.push_back({heading, beta, hydro::response_amplitude_operators(body, sys, beta)});
