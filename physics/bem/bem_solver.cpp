@@ -118,11 +118,27 @@ FrequencyResult BemSolver::solve_with(const GreenFunction& green, double omega,
   r.froude_krylov = i_omega_rho * integrate_on_modes(model, phi_incident);
   r.scattering = i_omega_rho * integrate_on_modes(model, r.scattered_potential);
   r.excitation = r.froude_krylov + r.scattering;
-  // Haskind: X_j = i omega rho int (phi_0 n_j - phi_j dphi_0/dn) dS over all body panels.
-  Eigen::VectorXd area(n_body);
-  for (Eigen::Index i = 0; i < n_body; ++i) area(i) = model.panels[static_cast<std::size_t>(i)].area_m2;
-  const Eigen::MatrixXcd weighted_dn = area.cast<std::complex<double>>().asDiagonal() * dn_incident;
-  r.haskind = r.froude_krylov - i_omega_rho * (r.radiation_potential.transpose() * weighted_dn);
+  // Haskind: X_j = i omega rho int (phi_0 n_j - phi_j dphi_0/dn) dS over all body panels, the
+  // incident wave integrated over each panel by its Gauss rule.
+  Eigen::MatrixXcd phi0_integral(n_body, n_heading), dn_integral(n_body, n_heading);
+  for (Eigen::Index h = 0; h < n_heading; ++h) {
+    const IncidentWave wave(omega, headings_rad[static_cast<std::size_t>(h)], settings_.water_depth_m,
+                            settings_.gravity_m_s2);
+    for (Eigen::Index i = 0; i < n_body; ++i) {
+      const PanelGeometry& g = model.panels[static_cast<std::size_t>(i)];
+      std::complex<double> p0 = 0.0, dn = 0.0;
+      for (int q = 0; q < g.gauss_count; ++q) {
+        const Eigen::Vector3d& x = g.gauss_point_m[static_cast<std::size_t>(q)];
+        const double w = g.gauss_weight_m2[static_cast<std::size_t>(q)];
+        p0 += w * wave.potential(x);
+        dn += w * g.normal.cast<std::complex<double>>().dot(wave.velocity(x));
+      }
+      phi0_integral(i, h) = p0;
+      dn_integral(i, h) = dn;
+    }
+  }
+  r.haskind = i_omega_rho * (model.mode_normal.transpose().cast<std::complex<double>>() * phi0_integral -
+                             r.radiation_potential.transpose() * dn_integral);
   return r;
 }
 

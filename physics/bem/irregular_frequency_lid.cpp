@@ -203,6 +203,31 @@ void add_polar_lid(const Polygon& outer, const Polygon* hole, double panel, cons
   }
 }
 
+// Lids of panel size panel (m) for every waterline loop that is not a hole, appended to lid.
+void add_lids(const std::vector<Polygon>& loops, double panel, const std::string& name, PanelMesh& lid) {
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    int depth = 0;
+    for (std::size_t j = 0; j < loops.size(); ++j) {
+      if (j != i && inside(loops[j], loops[i][0])) ++depth;
+    }
+    if (depth % 2 == 1) continue;  // a hole: handled with the loop around it
+    const Polygon& outer = loops[i];
+    const Polygon* hole = nullptr;
+    for (std::size_t j = 0; j < loops.size(); ++j) {
+      if (j == i || !inside(outer, loops[j][0])) continue;
+      if (hole != nullptr) {
+        throw std::invalid_argument(name + ": a waterplane with more than one hole is not supported by the lid");
+      }
+      hole = &loops[j];
+    }
+    if (hole == nullptr && principal_axes(outer, area_centroid(outer)).slenderness > kStripLidSlenderness) {
+      add_strip_lid(outer, panel, name, lid);
+    } else {
+      add_polar_lid(outer, hole, panel, name, lid);
+    }
+  }
+}
+
 }  // namespace
 
 PanelMesh make_irregular_frequency_lid(const PanelMesh& body, const LidSpec& spec) {
@@ -253,31 +278,21 @@ PanelMesh make_irregular_frequency_lid(const PanelMesh& body, const LidSpec& spe
     if (loop.size() >= 3) loops.push_back(loop);
   }
   const double waterline_edge = edge_sum / edge_count;
-  double panel = spec.panel_size_m > 0.0 ? spec.panel_size_m : 2.0 * waterline_edge;
+  const double nominal = spec.panel_size_m > 0.0 ? spec.panel_size_m : 2.0 * waterline_edge;
+  double panel = nominal;
   if (spec.wavenumber_K_1_m > 0.0) {
     const double wave_limited = 2.0 * std::numbers::pi / (kLidPanelsPerWavelength * spec.wavenumber_K_1_m);
-    panel = std::min(panel, std::max(wave_limited, 0.5 * waterline_edge));
+    panel = std::min(nominal, std::max(wave_limited, 0.5 * waterline_edge));
   }
-  for (std::size_t i = 0; i < loops.size(); ++i) {
-    int depth = 0;
-    for (std::size_t j = 0; j < loops.size(); ++j) {
-      if (j != i && inside(loops[j], loops[i][0])) ++depth;
-    }
-    if (depth % 2 == 1) continue;  // a hole: handled with the loop around it
-    const Polygon& outer = loops[i];
-    const Polygon* hole = nullptr;
-    for (std::size_t j = 0; j < loops.size(); ++j) {
-      if (j == i || !inside(outer, loops[j][0])) continue;
-      if (hole != nullptr) {
-        throw std::invalid_argument(body.name + ": a waterplane with more than one hole is not supported by the lid");
-      }
-      hole = &loops[j];
-    }
-    if (hole == nullptr && principal_axes(outer, area_centroid(outer)).slenderness > kStripLidSlenderness) {
-      add_strip_lid(outer, panel, body.name, lid);
-    } else {
-      add_polar_lid(outer, hole, panel, body.name, lid);
-    }
+  // A lid refined in short waves keeps at most max_panels panels: coarsened by the square root of
+  // the excess until it fits (or is back at its nominal size), so that the solve's cost stays
+  // within about 8 times that of the bodies alone.
+  const std::size_t cap = spec.max_panels > 0 ? spec.max_panels : body.panels.size();
+  while (true) {
+    add_lids(loops, panel, body.name, lid);
+    if (panel >= nominal || lid.panels.size() <= cap) break;
+    panel = std::min(nominal, 1.01 * panel * std::sqrt(static_cast<double>(lid.panels.size()) / static_cast<double>(cap)));
+    lid.panels.clear();
   }
   return lid;
 }

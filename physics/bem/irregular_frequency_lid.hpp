@@ -12,8 +12,10 @@ namespace ctvsim::bem {
 struct LidSpec {
   double panel_size_m = 0.0;      // nominal lid panel size (m); <= 0: twice the mean waterline edge length
   double wavenumber_K_1_m = 0.0;  // > 0: the frequency's K = omega^2 / g (1/m); panels then no larger
-                                  // than 1/kLidPanelsPerWavelength of 2 pi / K, nor (unless nominal)
-                                  // smaller than half the mean waterline edge
+                                  // than 1/kLidPanelsPerWavelength of 2 pi / K, nor smaller than half
+                                  // the mean waterline edge, and at most max_panels of them
+  std::size_t max_panels = 0;     // cap on a refined lid's panel count (0: this body's panel count);
+                                  // the panel model sets it to all bodies' panels together
 };
 
 // Lid panels per deep-water wavelength 2 pi / K in short waves (docs/bem.md: the truncated

@@ -11,6 +11,8 @@ PanelModel build_panel_model(const std::vector<BemBody>& bodies, const BemSettin
   PanelModel model;
   if (bodies.empty()) throw std::invalid_argument("panel solver: no bodies");
   std::vector<PanelMesh> lids;
+  std::size_t total_body_panels = 0;
+  for (const BemBody& body : bodies) total_body_panels += body.mesh.panels.size();
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const BemBody& body = bodies[b];
     check_body_mesh(body.mesh, body.position_m, settings.water_depth_m);
@@ -30,7 +32,9 @@ PanelModel build_panel_model(const std::vector<BemBody>& bodies, const BemSettin
       for (auto& v : moved.vertex_m) v += body.position_m;
       world.panels.push_back(moved);
     }
-    lids.push_back(with_lids ? make_irregular_frequency_lid(world, settings.lid) : PanelMesh{});
+    LidSpec lid = settings.lid;
+    lid.max_panels = total_body_panels;
+    lids.push_back(with_lids ? make_irregular_frequency_lid(world, lid) : PanelMesh{});
   }
   if (model.mode_count == 0) throw std::invalid_argument("panel solver: every body is fixed; nothing moves");
   model.body_panel_count = model.panels.size();

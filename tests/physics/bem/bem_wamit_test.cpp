@@ -110,16 +110,18 @@ void check_against_wamit(const std::string& folder, const std::string& stem, con
 
 }  // namespace
 
-// 0.48 s is a short wave (7.8 panels per wavelength, K = 17.7 /m): the scattered-potential form of
-// diffraction missed |X| of surge by 12.6% there, a lid one lid panel deep by 3.2% (docs/bem.md).
-// The Haskind excitation, a second discretisation, converges more slowly on this sharp-cornered
-// body (3.5% off at 0.80 s, 11.6% at 0.48 s; 5% with the panel size halved): checked from 1 s up.
+// 0.48 s is a short wave (7.2 panels per wavelength, K = 17.7 /m): the scattered-potential form of
+// diffraction missed |X| of surge by 12.6% there, a lid one lid panel deep by 3.2% (docs/bem.md);
+// the lid is refined there (LidSpec), without which B is symmetric only within 2.6e-3. The
+// Haskind excitation, a second discretisation, converges more slowly on this sharp-cornered body
+// (1.5% off at 0.80 s, 3.9% at 0.65 s, 9.9% at 0.48 s; 5% with the panel size halved): checked
+// from 0.7 s up.
 TEST_CASE("truncated cylinder in 3 m depth vs WAMIT (finite depth, near the irregular frequencies, short waves)") {
   if (!test::have_wamit()) {
     MESSAGE("skipped: WAMIT validation folder absent");
     return;
   }
-  check_against_wamit("Cylinder", "cyl", {{"cyl.gdf", 0.0}}, 3.0, {4.0, 2.0, 1.0, 0.76, 0.48}, {}, 1.0);
+  check_against_wamit("Cylinder", "cyl", {{"cyl.gdf", 0.0}}, 3.0, {4.0, 2.0, 1.0, 0.76, 0.48}, {}, 0.7);
 }
 
 TEST_CASE("hemisphere in 50 m depth vs WAMIT") {
