@@ -4,9 +4,9 @@
 
 #include <doctest/doctest.h>
 
-#include <vector>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "physics/bem/body_generators.hpp"
 #include "physics/bem/catamaran_mesh.hpp"
@@ -38,19 +38,8 @@ namespace {
 
 // One demi-hull (the y > 0 half) of a catamaran with box sections, 6 m x 2 m x 1 m.
 BemBody slender_box_hull() {
-  CatamaranSpec spec;
-  spec.length_m = 6.0;
-  spec.demihull_beam_m = 2.0;
-  spec.draft_m = 1.0;
-  spec.hull_separation_m = 10.0;
-  spec.bilge_radius_m = 0.0;
-  spec.deadrise_deg = 0.0;
-  spec.bow_length_m = 0.2;  // a 0.2 m wedge at the stem: the generator needs a bow
-  spec.bow_exponent = 1.0;
-  spec.forefoot_rise = 0.0;
-  spec.stern_length_m = 0.0;
-  spec.stern_beam_fraction = 1.0;
-  spec.stations = 18;
+  CatamaranSpec spec = test::box_catamaran(6.0, 2.0, 1.0, 10.0, 0.2);  // a 0.2 m wedge at the stem:
+  spec.stations = 18;                                                   // the generator needs a bow
   spec.panels_side = 3;
   spec.panels_bilge = 1;
   spec.panels_bottom = 3;

@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "physics/bem/catamaran_mesh.hpp"
 #include "physics/bem/gdf_format.hpp"
 
 namespace ctvsim::bem::test {
@@ -22,6 +23,25 @@ inline GdfMesh load_gdf(const std::string& folder, const std::string& file) {
   const auto path = wamit_dir() / folder / file;
   std::ifstream in(path);
   return read_gdf(in, path.filename().string());
+}
+
+// A catamaran with box sections (no bilge radius, deadrise, forefoot rise or stern taper) and a
+// straight bow taper of bow_length_m; lengths in m, the generator's default panel counts.
+inline CatamaranSpec box_catamaran(double length_m, double beam_m, double draft_m, double separation_m,
+                                   double bow_length_m) {
+  CatamaranSpec spec;
+  spec.length_m = length_m;
+  spec.demihull_beam_m = beam_m;
+  spec.draft_m = draft_m;
+  spec.hull_separation_m = separation_m;
+  spec.bilge_radius_m = 0.0;
+  spec.deadrise_deg = 0.0;
+  spec.bow_length_m = bow_length_m;
+  spec.bow_exponent = 1.0;
+  spec.forefoot_rise = 0.0;
+  spec.stern_length_m = 0.0;
+  spec.stern_beam_fraction = 1.0;
+  return spec;
 }
 
 }  // namespace ctvsim::bem::test

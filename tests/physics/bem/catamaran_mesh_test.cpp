@@ -8,22 +8,12 @@
 
 #include "physics/bem/hydrostatics.hpp"
 #include "physics/bem/mesh_check.hpp"
+#include "tests/physics/bem/bem_test_support.hpp"
 
 namespace ctvsim::bem {
 
 TEST_CASE("catamaran with box sections and a linear bow: closed-form hydrostatics") {
-  CatamaranSpec spec;
-  spec.length_m = 25.0;
-  spec.demihull_beam_m = 2.0;
-  spec.draft_m = 1.5;
-  spec.hull_separation_m = 7.0;
-  spec.bilge_radius_m = 0.0;
-  spec.deadrise_deg = 0.0;
-  spec.bow_length_m = 5.0;
-  spec.bow_exponent = 1.0;
-  spec.forefoot_rise = 0.0;
-  spec.stern_length_m = 0.0;
-  spec.stern_beam_fraction = 1.0;
+  CatamaranSpec spec = test::box_catamaran(25.0, 2.0, 1.5, 7.0, 5.0);
   spec.stations = 40;  // a station at the start of the taper
   const PanelMesh mesh = make_catamaran_mesh(spec);
   CHECK_NOTHROW(check_body_mesh(mesh, Eigen::Vector3d::Zero(), 14.0));

@@ -9,6 +9,7 @@
 
 #include "physics/bem/body_generators.hpp"
 #include "physics/bem/catamaran_mesh.hpp"
+#include "tests/physics/bem/bem_test_support.hpp"
 
 namespace ctvsim::bem {
 namespace {
@@ -26,18 +27,8 @@ double lid_area_m2(const PanelMesh& lid, int side) {
 }  // namespace
 
 TEST_CASE("strip lid of a catamaran: each demi-hull's waterplane exactly, on z = 0, normals up") {
-  CatamaranSpec spec;  // box sections with a linear bow taper: waterplane b (L - Lb) + b Lb / 2
-  spec.length_m = 25.0;
-  spec.demihull_beam_m = 2.0;
-  spec.draft_m = 1.5;
-  spec.hull_separation_m = 7.0;
-  spec.bilge_radius_m = 0.0;
-  spec.deadrise_deg = 0.0;
-  spec.bow_length_m = 5.0;
-  spec.bow_exponent = 1.0;
-  spec.forefoot_rise = 0.0;
-  spec.stern_length_m = 0.0;
-  spec.stern_beam_fraction = 1.0;
+  // Box sections with a linear bow taper: waterplane b (L - Lb) + b Lb / 2 per demi-hull.
+  CatamaranSpec spec = test::box_catamaran(25.0, 2.0, 1.5, 7.0, 5.0);
   spec.stations = 40;
   const PanelMesh hull = make_catamaran_mesh(spec);
   LidSpec lid_spec;
