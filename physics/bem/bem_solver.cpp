@@ -94,14 +94,26 @@ FrequencyResult BemSolver::solve_with(const GreenFunction& green, double omega,
   const auto rows = static_cast<Eigen::Index>(model.panels.size());
   Eigen::MatrixXcd rhs(rows, modes + n_heading);
   rhs.leftCols(modes) = -(influence.source * model.mode_normal.cast<std::complex<double>>());
-  Eigen::MatrixXcd dn_incident(n_body, n_heading);
+  // Also, for the Haskind check, phi_0 and dphi_0/dn integrated over each body panel (Gauss rule).
+  Eigen::MatrixXcd dn_incident(n_body, n_heading), phi0_integral(n_body, n_heading), dn_integral(n_body, n_heading);
   for (Eigen::Index h = 0; h < n_heading; ++h) {
     const IncidentWave wave(omega, headings_rad[static_cast<std::size_t>(h)], settings_.water_depth_m,
                             settings_.gravity_m_s2);
     for (Eigen::Index i = 0; i < rows; ++i) {
       const PanelGeometry& g = model.panels[static_cast<std::size_t>(i)];
       rhs(i, modes + h) = 4.0 * std::numbers::pi * wave.potential(g.centroid_m);
-      if (i < n_body) dn_incident(i, h) = g.normal.cast<std::complex<double>>().dot(wave.velocity(g.centroid_m));
+      if (i >= n_body) continue;
+      const Eigen::Vector3cd normal = g.normal.cast<std::complex<double>>();
+      dn_incident(i, h) = normal.dot(wave.velocity(g.centroid_m));
+      std::complex<double> p0 = 0.0, dn = 0.0;
+      for (int q = 0; q < g.gauss_count; ++q) {
+        const Eigen::Vector3d& x = g.gauss_point_m[static_cast<std::size_t>(q)];
+        const double w = g.gauss_weight_m2[static_cast<std::size_t>(q)];
+        p0 += w * wave.potential(x);
+        dn += w * normal.dot(wave.velocity(x));
+      }
+      phi0_integral(i, h) = p0;
+      dn_integral(i, h) = dn;
     }
   }
   const Eigen::MatrixXcd phi_incident = rhs.block(0, modes, n_body, n_heading) / (4.0 * std::numbers::pi);
@@ -119,24 +131,7 @@ FrequencyResult BemSolver::solve_with(const GreenFunction& green, double omega,
   r.scattering = i_omega_rho * integrate_on_modes(model, r.scattered_potential);
   r.excitation = r.froude_krylov + r.scattering;
   // Haskind: X_j = i omega rho int (phi_0 n_j - phi_j dphi_0/dn) dS over all body panels, the
-  // incident wave integrated over each panel by its Gauss rule.
-  Eigen::MatrixXcd phi0_integral(n_body, n_heading), dn_integral(n_body, n_heading);
-  for (Eigen::Index h = 0; h < n_heading; ++h) {
-    const IncidentWave wave(omega, headings_rad[static_cast<std::size_t>(h)], settings_.water_depth_m,
-                            settings_.gravity_m_s2);
-    for (Eigen::Index i = 0; i < n_body; ++i) {
-      const PanelGeometry& g = model.panels[static_cast<std::size_t>(i)];
-      std::complex<double> p0 = 0.0, dn = 0.0;
-      for (int q = 0; q < g.gauss_count; ++q) {
-        const Eigen::Vector3d& x = g.gauss_point_m[static_cast<std::size_t>(q)];
-        const double w = g.gauss_weight_m2[static_cast<std::size_t>(q)];
-        p0 += w * wave.potential(x);
-        dn += w * g.normal.cast<std::complex<double>>().dot(wave.velocity(x));
-      }
-      phi0_integral(i, h) = p0;
-      dn_integral(i, h) = dn;
-    }
-  }
+  // incident wave integrated over each panel.
   r.haskind = i_omega_rho * (model.mode_normal.transpose().cast<std::complex<double>>() * phi0_integral -
                              r.radiation_potential.transpose() * dn_integral);
   return r;

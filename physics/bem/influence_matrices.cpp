@@ -81,9 +81,10 @@ InfluenceMatrices assemble_influence(const PanelModel& model, const GreenFunctio
                                                           : panel.area_m2 * d.dot(panel.normal) / (d2 * std::sqrt(d2)));
       }
       std::complex<double> smooth_source = 0.0, smooth_dipole = 0.0;
-      if (lid_column && (x - panel.centroid_m).squaredNorm() < near2) {
+      const bool near = (x - panel.centroid_m).squaredNorm() < near2;
+      if (near && lid_column) {
         smooth_source = smooth_source_duffy(panel, x, green);
-      } else if ((x - panel.centroid_m).squaredNorm() < near2) {
+      } else if (near) {
         for (int q = 0; q < panel.gauss_count; ++q) {
           const GreenSmoothPart s = green.smooth_part(panel.gauss_point_m[static_cast<std::size_t>(q)], x);
           const double w = panel.gauss_weight_m2[static_cast<std::size_t>(q)];

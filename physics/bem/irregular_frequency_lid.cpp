@@ -1,4 +1,4 @@
-// Polar-grid lids inside the waterline loops of a body mesh.
+// Lids on the interior free surface of a body mesh: polar grids and strips inside its waterline loops.
 #include "physics/bem/irregular_frequency_lid.hpp"
 
 #include <algorithm>
@@ -156,6 +156,7 @@ void add_strip_lid(const Polygon& outer, double panel, const std::string& name, 
   };
   const bool flip = axes.major.x() * axes.minor.y() - axes.major.y() * axes.minor.x() < 0.0;
   for (std::size_t k = 0; k + 1 < u.size(); ++k) {
+    if (hi[k] <= lo[k] && hi[k + 1] <= lo[k + 1]) continue;  // no area between two point sections
     for (int j = 0; j < across; ++j) {
       // Counter-clockwise about +z when (major, minor) is right-handed.
       std::array<Eigen::Vector3d, 4> v{point(k, j), point(k + 1, j), point(k + 1, j + 1), point(k, j + 1)};

@@ -68,6 +68,31 @@ TEST_CASE("polar lid of a vertical cylinder: a 12-gon in the 24-gon waterline, o
   }
 }
 
+TEST_CASE("short waves refine the lid to a tenth of the wavelength, within the panel cap") {
+  VerticalCylinderSpec spec;
+  spec.radius_m = 2.0;
+  spec.draft_m = 3.0;
+  spec.panels_around = 24;
+  spec.panels_down = 4;
+  const PanelMesh cylinder = make_vertical_cylinder_mesh(spec);
+  const std::size_t nominal = make_irregular_frequency_lid(cylinder, LidSpec{}).panels.size();
+  LidSpec long_waves;  // 2 pi / K = 30 m: the nominal lid (panel twice the 0.52 m waterline edge)
+  long_waves.wavenumber_K_1_m = 2.0 * std::numbers::pi / 30.0;
+  CHECK(make_irregular_frequency_lid(cylinder, long_waves).panels.size() == nominal);
+  LidSpec short_waves;  // 2 pi / K = 6 m: panels of 0.6 m, 21 around x 4 rings
+  short_waves.wavenumber_K_1_m = 2.0 * std::numbers::pi / 6.0;
+  short_waves.max_panels = 1000;
+  CHECK(make_irregular_frequency_lid(cylinder, short_waves).panels.size() == 21u * 4u);
+  LidSpec capped = short_waves;  // K = 20 /m would ask for half the waterline edge: 48 x 8 panels
+  capped.wavenumber_K_1_m = 20.0;
+  const std::size_t fine = make_irregular_frequency_lid(cylinder, capped).panels.size();
+  CHECK(fine == 48u * 8u);
+  capped.max_panels = 100;
+  const std::size_t kept = make_irregular_frequency_lid(cylinder, capped).panels.size();
+  CHECK(kept <= 100u);
+  CHECK(kept > nominal);
+}
+
 TEST_CASE("a mesh without a waterline has no lid") {
   VerticalCylinderSpec spec;
   spec.radius_m = 1.0;
