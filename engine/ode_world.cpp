@@ -21,9 +21,11 @@ struct ContactSlot {
   dJointID joint = nullptr;                                      // this step's contact joint, if any
   dJointFeedback feedback{};                                     // what the solver applied
   Eigen::Vector3d normal_W = Eigen::Vector3d::Zero();            // contact normal (off the tube), W
-  Eigen::Vector3d fdir1_W = Eigen::Vector3d::UnitZ();            // first friction direction (vertical), W
-  Eigen::Vector3d fdir2_W = Eigen::Vector3d::UnitY();            // second friction direction, W
 };
+
+// Allowed approach speed of the friction joint's own normal row, m/s: so large that the row never
+// acts (a contact joint always has a normal row; the fender's normal forces are the tubes').
+constexpr double kInertNormalSpeed_m_s = 1e4;
 
 }  // namespace
 
@@ -35,6 +37,8 @@ struct OdeWorld::Handles {
   dBodyID body = nullptr;                                        // the vessel (at G)
   dGeomID fender = nullptr;                                      // fender capsule on the body
   std::vector<ContactSlot> slots;                                // one per tube
+  dJointID friction = nullptr;                                   // this step's friction joint, if any
+  dJointFeedback friction_feedback{};                            // what its rows applied
   dJointID linear_lock = nullptr;                                // LMotor on the locked translations
   dJointFeedback linear_feedback{};                              // its reaction
   std::vector<int> linear_axes;                                  // W axis index of each LMotor row
@@ -219,25 +223,17 @@ void OdeWorld::clear_contacts() {
   for (ContactSlot& slot : ode_->slots) {
     slot.joint = nullptr;
   }
+  ode_->friction = nullptr;
 }
 
 void OdeWorld::add_contact(int tube, const ContactGeometry& geometry, const ContactSurface& surface) {
   ContactSlot& slot = ode_->slots[static_cast<std::size_t>(tube)];
-  // First friction direction: the vertical projected onto the contact plane (the slip direction).
   const Eigen::Vector3d n = geometry.normal_W;
-  Eigen::Vector3d fdir1 = Eigen::Vector3d::UnitZ() - n.z() * n;
-  if (fdir1.norm() < 1e-9) {
-    fdir1 = Eigen::Vector3d::UnitX() - n.x() * n;
-  }
-  fdir1.normalize();
   slot.normal_W = n;
-  slot.fdir1_W = fdir1;
-  slot.fdir2_W = n.cross(fdir1);
 
   dContact contact{};
-  contact.surface.mode = dContactApprox1 | dContactFDir1 | dContactMu2;
-  contact.surface.mu = surface.mu_vertical;
-  contact.surface.mu2 = surface.mu_lateral;
+  contact.surface.mode = 0;
+  contact.surface.mu = 0.0;  // a normal row only
   if (surface.soft_erp && surface.soft_cfm) {
     contact.surface.mode |= dContactSoftERP | dContactSoftCFM;
     contact.surface.soft_erp = *surface.soft_erp;
@@ -257,13 +253,66 @@ void OdeWorld::add_contact(int tube, const ContactGeometry& geometry, const Cont
   contact.geom.depth = std::max(0.0, geometry.depth_m);
   contact.geom.g1 = ode_->fender;
   contact.geom.g2 = slot.geom;
-  contact.fdir1[0] = fdir1.x();
-  contact.fdir1[1] = fdir1.y();
-  contact.fdir1[2] = fdir1.z();
   slot.joint = dJointCreateContact(ode_->world, ode_->contact_group, &contact);
   dJointAttach(slot.joint, ode_->body, nullptr);
   slot.feedback = dJointFeedback{};
   dJointSetFeedback(slot.joint, &slot.feedback);
+}
+
+void OdeWorld::add_friction(const FrictionRows& rows) {
+  Handles& h = *ode_;
+  // A contact joint whose normal row never acts and whose friction rows have fixed bounds
+  // (no dContactApprox1: ODE then bounds each row by mu as a force, exactly).
+  dContact contact{};
+  contact.surface.mode = dContactFDir1 | dContactMu2 | dContactMotionN;
+  contact.surface.mu = rows.limit_N;
+  contact.surface.mu2 = rows.second_limit_N;
+  contact.surface.motionN = -kInertNormalSpeed_m_s;
+  contact.geom.pos[0] = rows.p_W_m.x();
+  contact.geom.pos[1] = rows.p_W_m.y();
+  contact.geom.pos[2] = rows.p_W_m.z();
+  contact.geom.normal[0] = rows.normal_W.x();
+  contact.geom.normal[1] = rows.normal_W.y();
+  contact.geom.normal[2] = rows.normal_W.z();
+  contact.geom.depth = 0.0;
+  contact.geom.g1 = h.fender;
+  contact.geom.g2 = nullptr;
+  contact.fdir1[0] = rows.direction_W.x();
+  contact.fdir1[1] = rows.direction_W.y();
+  contact.fdir1[2] = rows.direction_W.z();
+  h.friction = dJointCreateContact(h.world, h.contact_group, &contact);
+  dJointAttach(h.friction, h.body, nullptr);
+  h.friction_feedback = dJointFeedback{};
+  dJointSetFeedback(h.friction, &h.friction_feedback);
+}
+
+Eigen::Vector3d OdeWorld::friction_force_W_N() const {
+  return ode_->friction == nullptr ? Eigen::Vector3d::Zero() : to_eigen(ode_->friction_feedback.f1);
+}
+
+BodyState OdeWorld::body_state() const {
+  const dBodyID b = ode_->body;
+  BodyState s;
+  const auto copy3 = [](const dReal* from, std::array<double, 3>& to) { std::copy(from, from + 3, to.begin()); };
+  copy3(dBodyGetPosition(b), s.p_WG_W_m);
+  const dReal* q = dBodyGetQuaternion(b);
+  std::copy(q, q + 4, s.q_WB.begin());
+  copy3(dBodyGetLinearVel(b), s.v_WG_W_m_s);
+  copy3(dBodyGetAngularVel(b), s.w_WB_W_rad_s);
+  copy3(dBodyGetForce(b), s.force_W_N);
+  copy3(dBodyGetTorque(b), s.torque_W_N_m);
+  return s;
+}
+
+void OdeWorld::restore(const BodyState& s) {
+  const dBodyID b = ode_->body;
+  dBodySetPosition(b, s.p_WG_W_m[0], s.p_WG_W_m[1], s.p_WG_W_m[2]);
+  const dQuaternion q{s.q_WB[0], s.q_WB[1], s.q_WB[2], s.q_WB[3]};
+  dBodySetQuaternion(b, q);
+  dBodySetLinearVel(b, s.v_WG_W_m_s[0], s.v_WG_W_m_s[1], s.v_WG_W_m_s[2]);
+  dBodySetAngularVel(b, s.w_WB_W_rad_s[0], s.w_WB_W_rad_s[1], s.w_WB_W_rad_s[2]);
+  dBodySetForce(b, s.force_W_N[0], s.force_W_N[1], s.force_W_N[2]);
+  dBodySetTorque(b, s.torque_W_N_m[0], s.torque_W_N_m[1], s.torque_W_N_m[2]);
 }
 
 ContactForces OdeWorld::contact_forces(int tube) const {
@@ -274,13 +323,7 @@ ContactForces OdeWorld::contact_forces(int tube) const {
   }
   out.force_W_N = to_eigen(slot.feedback.f1);
   out.normal_N = out.force_W_N.dot(slot.normal_W);
-  out.friction_vertical_N = out.force_W_N.dot(slot.fdir1_W);
-  out.friction_lateral_N = out.force_W_N.dot(slot.fdir2_W);
   return out;
-}
-
-Eigen::Vector3d OdeWorld::friction_direction(int tube) const {
-  return ode_->slots[static_cast<std::size_t>(tube)].fdir1_W;
 }
 
 void OdeWorld::step(double dt_s) {

@@ -49,10 +49,9 @@ struct ContactGeometry {
   double depth_m = 0.0;                                          // penetration; negative: a gap (within the margin)
 };
 
-// Contact parameters of one step: friction and normal softness.
+// Normal-contact parameters of one tube for one step (the tube contacts carry no friction: the
+// fender's friction is one set of rows of its own, FrictionRows).
 struct ContactSurface {
-  double mu_vertical = 0.0;                                      // friction coefficient along the tube (fdir1)
-  double mu_lateral = 0.0;                                       // friction coefficient across it (fdir2)
   std::optional<double> soft_erp;                                // compliant normal: error reduction (else world's)
   std::optional<double> soft_cfm;                                // compliant normal: compliance (else world's)
   double gap_closing_speed_m_s = 0.0;                            // speculative contact across a gap: the normal
@@ -60,12 +59,31 @@ struct ContactSurface {
                                                                  // so the fender lands on the tube, no deeper
 };
 
-// What the solver applied at one contact during the last step (on the vessel, W frame).
+// What the solver applied at one tube's contact during the last step (on the vessel, W frame).
 struct ContactForces {
   double normal_N = 0.0;                                         // along the contact normal, >= 0
-  double friction_vertical_N = 0.0;                              // along fdir1 (signed; fdir1 points up)
-  double friction_lateral_N = 0.0;                               // along fdir2 (signed)
   Eigen::Vector3d force_W_N = Eigen::Vector3d::Zero();           // total force on the vessel
+};
+
+// The fender's friction for one step: one or two rows at one point of the fender, each bounded by
+// a fixed force (ODE honours a fixed bound exactly; FenderContact makes it mu N of the same step).
+struct FrictionRows {
+  Eigen::Vector3d p_W_m = Eigen::Vector3d::Zero();               // where the friction acts on the fender, W
+  Eigen::Vector3d normal_W = Eigen::Vector3d::UnitX();           // unit contact normal there (off the landing)
+  Eigen::Vector3d direction_W = Eigen::Vector3d::UnitZ();        // unit first friction direction, tangent
+  double limit_N = 0.0;                                          // bound of the first row, N
+  double second_limit_N = 0.0;                                   // bound of the row along normal x direction
+                                                                 // (0: no second row)
+};
+
+// The vessel body's state, enough to solve one step again from the same start.
+struct BodyState {
+  std::array<double, 3> p_WG_W_m{};                              // position of G
+  std::array<double, 4> q_WB{};                                  // orientation quaternion (w, x, y, z)
+  std::array<double, 3> v_WG_W_m_s{};                            // velocity of G
+  std::array<double, 3> w_WB_W_rad_s{};                          // angular velocity
+  std::array<double, 3> force_W_N{};                             // accumulated force for the step
+  std::array<double, 3> torque_W_N_m{};                          // accumulated torque for the step
 };
 
 // Reactions of the locks during the last step, on the vessel, W frame.
@@ -105,14 +123,21 @@ class OdeWorld {
   [[nodiscard]] int tube_count() const { return static_cast<int>(tubes_.size()); }
   // The fender's contact with tube TUBE at the current pose, if they touch.
   [[nodiscard]] std::optional<ContactGeometry> collide(int tube) const;
-  // Removes the previous step's contact joints (their feedback is read before this).
+  // Removes the contact and friction joints (the previous step's, or this step's to solve it again).
   void clear_contacts();
-  // Creates this step's contact joint for TUBE (at most one per tube per step).
+  // Creates this step's normal contact joint for TUBE (at most one per tube per step; no friction).
   void add_contact(int tube, const ContactGeometry& geometry, const ContactSurface& surface);
   // Force the solver applied at TUBE's contact in the last step (zero when it had none).
   [[nodiscard]] ContactForces contact_forces(int tube) const;
-  // Unit vertical friction direction of TUBE's contact in the last step (fdir1, W).
-  [[nodiscard]] Eigen::Vector3d friction_direction(int tube) const;
+  // Creates this step's friction joint of the fender (at most one per step).
+  void add_friction(const FrictionRows& rows);
+  // Force the friction rows applied on the vessel in the last step, W (zero when there were none).
+  [[nodiscard]] Eigen::Vector3d friction_force_W_N() const;
+
+  // The body's state now (before a step: what solving it again starts from).
+  [[nodiscard]] BodyState body_state() const;
+  // Puts the body back into STATE (position, orientation, velocities, accumulated loads).
+  void restore(const BodyState& state);
 
   // Advances by DT_S with dWorldStep (lock position corrections first).
   void step(double dt_s);

@@ -74,6 +74,9 @@ RunResult run(const Model& model, const JobKey& key, bool keep_series, double se
     result.criteria = criteria::compute_run_criteria(in, parameters);
     result.criteria.energy_cut_frequency = simulation.energy_cut_frequency();
     result.criteria.energy_cut_direction = simulation.energy_cut_direction();
+    const CoulombDiagnostics& coulomb = simulation.fender().diagnostics();
+    result.criteria.coulomb_slide_breach = coulomb.max_slide_breach;
+    result.criteria.coulomb_stick_breach = coulomb.max_stick_breach;
     if (keep_series) {
       const long stride = std::max(1L, std::lround(series_dt_s / m.dt_s));
       result.series = signals.decimated(stride, simulation.thrust_N());

@@ -39,6 +39,10 @@ struct RunCriteria {
   double yaw_reaction_rms_N_m = 0.0;
   double energy_cut_frequency = 0.0;                             // fraction of m0 discarded by the band
   double energy_cut_direction = 0.0;                             // fraction of the spreading discarded
+  double coulomb_slide_breach = 0.0;                             // max over every sliding step of the run of
+                                                                 // ||F_t| / (mu_d N) - 1| at the fender
+  double coulomb_stick_breach = 0.0;                             // max over every stuck step of
+                                                                 // max(0, |F_t| / (mu_s N) - 1)
 };
 
 // Sampled signals of one run, one value per recorded step (SI, world frame W).

@@ -26,7 +26,7 @@ void RunSignals::record(const Simulation& simulation) {
   t_s.push_back(simulation.time_s());
   eta_f_m.push_back(simulation.elevation_at_fender_m());
   z_contact_W_m.push_back(simulation.fender_position_W().z());
-  contact_state.push_back(static_cast<int>(simulation.fender().combined_phase()));
+  contact_state.push_back(static_cast<int>(simulation.fender().last_step().state));
   normal_N.push_back(simulation.fender().normal_N());
   friction_N.push_back(simulation.fender().friction_vertical_N());
   surge_m.push_back(xi[0]);

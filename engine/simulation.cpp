@@ -156,6 +156,11 @@ void Simulation::compute_loads() {
   loads_.added_mass_inf = -(model_.A_inf_O * a_O);
 }
 
+void Simulation::add_external_force(const Eigen::Vector3d& F_W_N, const Eigen::Vector3d& p_W_m) {
+  external_G_W_.head<3>() += F_W_N;
+  external_G_W_.tail<3>() += (p_W_m - world_->p_WG_W()).cross(F_W_N);
+}
+
 bool Simulation::fail(const std::string& reason) {
   failure_reason_ = reason;
   failure_time_s_ = time_s();
@@ -181,17 +186,17 @@ bool Simulation::step() {
   remainder_force_W_N_ = R * remainder_B.head<3>();
   wrench_G.head<3>() += remainder_force_W_N_;
   wrench_G.tail<3>() += R * remainder_B.tail<3>();
+  wrench_G += external_G_W_;
+  external_G_W_.setZero();
   if (!wrench_G.allFinite()) {
     return fail("non-finite load (excitation, radiation or restoring) at t = " + std::to_string(time_s()) + " s");
   }
-  // 4. Apply, then contacts from the geometry with each one's stick/slip phase.
+  // 4-5. Apply; the contacts from the geometry, the step solved until the fender's friction is
+  // Coulomb's; then the acceleration for the next step's remainder.
   world_->add_wrench_at_G(wrench_G.head<3>(), wrench_G.tail<3>());
-  fender_->before_step(*world_);
-  // 5. Step, read back, acceleration for the next step's remainder.
   const Eigen::Vector3d v0 = world_->v_WG_W();
   const Eigen::Vector3d w0 = world_->w_WB_W();
-  world_->step(model_.dt_s);
-  fender_->after_step(*world_);
+  fender_->step(*world_);
   ++step_index_;
   update_displacement();
   const Eigen::Vector3d v1 = world_->v_WG_W();

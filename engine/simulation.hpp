@@ -56,6 +56,10 @@ class Simulation {
   // free-decay start. @throws std::logic_error after the first step or for a locked DOF.
   void displace(const Vector6d& dxi);
 
+  // Adds a force F_W_N (W, N) acting at the point P_W_M of the vessel (W, m) during the next step
+  // only: a load from outside the model (a technician, a test's push).
+  void add_external_force(const Eigen::Vector3d& F_W_N, const Eigen::Vector3d& p_W_m);
+
   // Advances one time step. Returns false (and keeps the failure) on NaN or blow-up.
   bool step();
 
@@ -96,7 +100,7 @@ class Simulation {
 
   const ModelData& model_;
   std::unique_ptr<OdeWorld> world_;                              // this run's ODE world, body, geoms, locks
-  std::unique_ptr<FenderContact> fender_;                        // per-tube contact phases
+  std::unique_ptr<FenderContact> fender_;                        // the fender's contacts, phase and friction
   std::unique_ptr<RunWorkspace> own_workspace_;                  // when the caller gave none
   RunWorkspace* workspace_;                                      // wave synthesiser and series (n_samples x
                                                                  // kWaveSignals): excitation (ramped), eta_f
@@ -109,6 +113,7 @@ class Simulation {
   Vector6d a_prev_G_W_ = Vector6d::Zero();                       // previous step's acceleration of G and angular, W
   StepLoads loads_;                                              // loads of the last step
   Eigen::Vector3d remainder_force_W_N_ = Eigen::Vector3d::Zero();
+  Vector6d external_G_W_ = Vector6d::Zero();                     // external force at G and torque for the next step
   long step_index_ = 0;                                          // steps taken; the time is step_index_ dt
   std::string failure_reason_;                                   // empty while the run is healthy
   double failure_time_s_ = 0.0;                                  // simulated time of the failure, s

@@ -14,8 +14,9 @@ struct CriteriaColumn {
   int engine::RunCriteria::*count = nullptr;     // set for INTEGER columns
 };
 
-// Every RunCriteria field, in declaration order (the runs table's column order).
-inline constexpr std::array<CriteriaColumn, 20> kCriteriaColumns{{
+// Every RunCriteria field, in declaration order (the runs table's column order; the columns added by
+// a later schema version sit in the same order, at the end of the runs table of a migrated database).
+inline constexpr std::array<CriteriaColumn, 22> kCriteriaColumns{{
     {"friction", &engine::RunCriteria::friction, nullptr},
     {"friction_carbon_trust", &engine::RunCriteria::friction_carbon_trust, nullptr},
     {"roll_rms_deg", &engine::RunCriteria::roll_rms_deg, nullptr},
@@ -36,6 +37,8 @@ inline constexpr std::array<CriteriaColumn, 20> kCriteriaColumns{{
     {"yaw_reaction_rms_N_m", &engine::RunCriteria::yaw_reaction_rms_N_m, nullptr},
     {"energy_cut_frequency", &engine::RunCriteria::energy_cut_frequency, nullptr},
     {"energy_cut_direction", &engine::RunCriteria::energy_cut_direction, nullptr},
+    {"coulomb_slide_breach", &engine::RunCriteria::coulomb_slide_breach, nullptr},
+    {"coulomb_stick_breach", &engine::RunCriteria::coulomb_stick_breach, nullptr},
 }};
 
 }  // namespace ctvsim::store

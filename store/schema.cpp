@@ -1,4 +1,4 @@
-// The results database schema, version 1 (documented in docs/results.md).
+// The results database schema, version 2 (documented in docs/results.md), and its migrations.
 #include "store/schema.hpp"
 
 #include <string>
@@ -11,8 +11,8 @@ namespace ctvsim::store {
 
 namespace {
 
-// Returns the CREATE statements of schema version 1.
-std::string schema_v1_sql() {
+// Returns the CREATE statements of the current schema.
+std::string schema_sql() {
   std::string criteria;
   for (const auto& column : kCriteriaColumns) {
     criteria += std::string("  ") + column.name + (column.real != nullptr ? " REAL,\n" : " INTEGER,\n");
@@ -76,14 +76,25 @@ CREATE VIEW run_cases AS
 )sql";
 }
 
+// What each schema version brought (schema_migrations.description).
+constexpr const char* kVersion1 = "campaign, cases, runs, series";
+constexpr const char* kVersion2 = "runs: coulomb_slide_breach, coulomb_stick_breach";
+
+// Records in schema_migrations that CONN now has schema VERSION.
+void record_migration(Connection& conn, int version, const char* description) {
+  Statement record(conn, "INSERT INTO schema_migrations (version, description, applied_utc) VALUES (?1, ?2, ?3)");
+  record.bind(1, version);
+  record.bind(2, std::string_view(description));
+  record.bind(3, std::string_view(utc_now_iso8601()));
+  record.run();
+}
+
 }  // namespace
 
 void create_schema(Connection& conn) {
-  conn.exec(schema_v1_sql());
-  Statement record(conn, "INSERT INTO schema_migrations (version, description, applied_utc) "
-                         "VALUES (1, 'campaign, cases, runs, series', ?1)");
-  record.bind(1, std::string_view(utc_now_iso8601()));
-  record.run();
+  conn.exec(schema_sql());
+  record_migration(conn, 1, kVersion1);
+  record_migration(conn, 2, kVersion2);
 }
 
 int schema_version(Connection& conn) {
@@ -121,8 +132,12 @@ void migrate_schema(Connection& conn, int from) {
     throw StoreError(StoreErrorKind::bad_input,
                      "results database '" + conn.path().string() + "' has no ctvsim schema");
   }
-  // Version 1 is the first schema: there is nothing to migrate yet. Each later version adds a step
-  // here (ALTER TABLE ..., then a schema_migrations row) inside one transaction.
+  // Each step inside the caller's transaction. Runs of version 1 keep NULL diagnostics: not measured.
+  if (from < 2) {
+    conn.exec("ALTER TABLE runs ADD COLUMN coulomb_slide_breach REAL; "
+              "ALTER TABLE runs ADD COLUMN coulomb_stick_breach REAL;");
+    record_migration(conn, 2, kVersion2);
+  }
 }
 
 }  // namespace ctvsim::store

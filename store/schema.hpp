@@ -8,7 +8,7 @@
 namespace ctvsim::store {
 
 // Schema version this build writes; older databases are migrated, newer ones refused.
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;
 
 // Creates every table of the current schema in the empty database CONN (inside the caller's
 // transaction, so that a new database appears complete or not at all).

@@ -228,9 +228,7 @@ int main(int argc, char** argv) {
     for (long k = 0; k < m.n_steps; ++k) {
       const Vector6d hold_G = holding_wrench_G(m, world);
       world.add_wrench_at_G(hold_G.head<3>(), hold_G.tail<3>());
-      fender.before_step(world);
-      world.step(m.dt_s);
-      fender.after_step(world);
+      fender.step(world);
     }
     bare_contacts = 0;
     for (const TubeContact& tube : fender.tubes()) {

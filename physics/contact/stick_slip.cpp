@@ -1,4 +1,4 @@
-// The per-contact stick/slip state machine.
+// Static and dynamic Coulomb friction of the fender as a whole.
 #include "physics/contact/stick_slip.hpp"
 
 #include <cmath>
@@ -36,29 +36,11 @@ ContactPhase phase_at_first_touch(double sliding_speed_m_s, const FrictionLaw& l
   return sliding_speed_m_s < law.stick_speed_m_s ? ContactPhase::stick : ContactPhase::slip;
 }
 
-ContactPhase next_phase(ContactPhase phase, const ContactStepOutcome& outcome, const FrictionLaw& law) {
-  if (!outcome.touching) {
+ContactPhase phase_after_step(bool touching, bool friction_at_bound) {
+  if (!touching) {
     return ContactPhase::separated;
   }
-  switch (phase) {
-    case ContactPhase::separated:
-      return phase_at_first_touch(outcome.sliding_speed_m_s, law);
-    case ContactPhase::stick: {
-      // A solver at its friction bound lets the contact move: the static limit was exceeded.
-      const double limit_N = law.mu_static * outcome.normal_N;
-      const bool saturated = outcome.friction_N >= (1.0 - kSaturationTolerance) * limit_N;
-      const bool moving = outcome.sliding_speed_m_s > kSaturationTolerance * law.stick_speed_m_s;
-      return saturated && moving ? ContactPhase::slip : ContactPhase::stick;
-    }
-    case ContactPhase::slip: {
-      // Below mu_d N the solver found that kinetic friction alone holds the contact at rest.
-      const double limit_N = law.mu_dynamic * outcome.normal_N;
-      const bool held = outcome.friction_N < (1.0 - kSaturationTolerance) * limit_N;
-      return held && outcome.sliding_speed_m_s < law.stick_speed_m_s ? ContactPhase::stick
-                                                                     : ContactPhase::slip;
-    }
-  }
-  return phase;
+  return friction_at_bound ? ContactPhase::slip : ContactPhase::stick;
 }
 
 }  // namespace ctvsim::contact

@@ -62,7 +62,7 @@ void check_calm(const CaseInputs& in, double normal_x_cosine = 1.0) {
   while (sim.steps_done() < m.n_steps) {
     REQUIRE(sim.step());
     max_drift_m = std::max(max_drift_m, (sim.fender_position_W() - F0).norm());
-    not_stuck += sim.fender().combined_phase() == ctvsim::contact::ContactPhase::stick ? 0 : 1;
+    not_stuck += sim.fender().last_step().state == ctvsim::contact::ContactPhase::stick ? 0 : 1;
     const Vector6d xi = sim.displacement();
     heave_sum += xi[2];
     pitch_sum += xi[4];

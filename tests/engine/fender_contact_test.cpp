@@ -12,28 +12,32 @@
 #include "engine/simulation.hpp"
 #include "tests/engine/landing_case.hpp"
 #include "tests/engine/rotated_sphere.hpp"
+#include "tests/support/forced_stick_slip.hpp"
 
 using ctvsim::contact::ContactPhase;
 using namespace ctvsim::engine;
 
 namespace {
 
-// A 1000 kg "block" carrying the fender, free in surge and heave only, against one vertical tube.
-OdeWorldSpec block_on_tube() {
+// A 1000 kg "block" carrying the fender, free in surge and heave only, against one vertical tube,
+// or against two tubes 0.4 m apart across the fender (redundant supports: how the normal force
+// splits between them is not determined, and Coulomb must not depend on it).
+OdeWorldSpec block_on_tube(int tubes = 1) {
   OdeWorldSpec spec;
   spec.mass_kg = 1000.0;
   spec.inertia_G_B_kg_m2 = Eigen::Matrix3d::Identity() * 1000.0;
   spec.fender_radius_m = 0.2;
   spec.fender_length_m = 0.6;
-  spec.tubes = {TubeGeometry{0.0, 0.0, -5.0, 50.0, 0.2}};
+  spec.tubes = tubes == 1 ? std::vector<TubeGeometry>{TubeGeometry{0.0, 0.0, -5.0, 50.0, 0.2}}
+                          : std::vector<TubeGeometry>{TubeGeometry{0.0, -0.2, -5.0, 50.0, 0.2},
+                                                      TubeGeometry{0.0, 0.2, -5.0, 50.0, 0.2}};
   spec.p_WG_W_m = Eigen::Vector3d(-0.4, 0.0, 0.0);  // surfaces just touching
   spec.locked = {false, true, false, true, true, true};
   return spec;
 }
 
-}  // namespace
-
-TEST_CASE("Coulomb block in ODE: sticks to mu_s N, slides at mu_d N, decelerates in closed form, re-sticks") {
+// The Coulomb block on TUBES tubes: sticks to mu_s N, slides at mu_d N, decelerates in closed form, re-sticks.
+void check_coulomb_block(int tubes) {
   // Reference: Coulomb's law (see tests/physics/contact/stick_slip_test.cpp): pressed by N along +x,
   // pulled up by P = r t until t1 = t_b + 2 s, then by P_low < mu_d N; t_b = mu_s N / r,
   // sliding acceleration (P - mu_d N)/m, deceleration (mu_d N - P_low)/m, stop distance v1^2 / (2 a).
@@ -47,7 +51,7 @@ TEST_CASE("Coulomb block in ODE: sticks to mu_s N, slides at mu_d N, decelerates
   const double decel_m_s2 = (law.mu_dynamic * N_N - P_low_N) / m_kg;
   const double stop_distance_m = v1_m_s * v1_m_s / (2.0 * decel_m_s2);
 
-  OdeWorld world(block_on_tube());
+  OdeWorld world(block_on_tube(tubes));
   FenderContact fender(law, std::nullopt, false, dt_s, world.tube_count());
   double t_s = 0.0, breakaway_pull_N = -1.0, z_at_t1_m = 0.0, v_at_t1_m_s = 0.0, z_stop_m = -1.0;
   double max_sliding_friction_dev = 0.0, max_decel_dev = 0.0, z_before_breakaway_m = 0.0;
@@ -56,13 +60,11 @@ TEST_CASE("Coulomb block in ODE: sticks to mu_s N, slides at mu_d N, decelerates
   const long steps = std::lround((t1_s + 4.0) / dt_s);
   for (long k = 0; k < steps; ++k) {
     const double pull_N = t_s < t1_s - 0.5 * dt_s ? r_N_s * t_s : P_low_N;
-    fender.before_step(world);
     world.add_wrench_at_G(Eigen::Vector3d(N_N, 0.0, pull_N), Eigen::Vector3d::Zero());
-    const ContactPhase before = fender.combined_phase();
-    world.step(dt_s);
-    fender.after_step(world);
+    const ContactPhase before = fender.phase();
+    fender.step(world);
     t_s += dt_s;
-    const ContactPhase after = fender.combined_phase();
+    const ContactPhase after = fender.phase();
     const double z_m = world.p_WG_W().z(), v_m_s = world.v_WG_W().z();
     max_normal_dev = std::max(max_normal_dev, std::abs(fender.normal_N() - N_N) / N_N);
     if (before == ContactPhase::stick && after == ContactPhase::slip && breakaway_pull_N < 0.0) {
@@ -97,9 +99,70 @@ TEST_CASE("Coulomb block in ODE: sticks to mu_s N, slides at mu_d N, decelerates
   CHECK(v_at_t1_m_s == doctest::Approx(v1_m_s).scale(0.0).epsilon(0.01));
   REQUIRE(z_stop_m > 0.0);
   CHECK(z_stop_m - z_at_t1_m == doctest::Approx(stop_distance_m).scale(0.0).epsilon(0.01));
-  CHECK(fender.combined_phase() == ContactPhase::stick);
+  CHECK(fender.phase() == ContactPhase::stick);
   CHECK(std::abs(world.v_WG_W().z()) < 1e-5);
   CHECK(fender.friction_vertical_N() == doctest::Approx(-P_low_N).scale(0.0).epsilon(1e-6));
+  // Every step, not only those sampled above: Coulomb at the fender as a whole.
+  const CoulombDiagnostics& coulomb = fender.diagnostics();
+  MESSAGE("slide breach " << coulomb.max_slide_breach << ", stick breach " << coulomb.max_stick_breach << ", "
+                          << coulomb.sliding_steps << " sliding steps, at most " << coulomb.max_solves << " solves");
+  CHECK(coulomb.sliding_steps > 0);
+  CHECK(coulomb.max_slide_breach < 1e-3);
+  CHECK(coulomb.max_stick_breach < 1e-3);
+}
+
+}  // namespace
+
+TEST_CASE("Coulomb block in ODE on one tube: sticks to mu_s N, slides at mu_d N, decelerates in closed form, re-sticks") {
+  check_coulomb_block(1);
+}
+
+TEST_CASE("Coulomb block on two redundant tubes: breaks away at mu_s times the total normal force, slides at mu_d N") {
+  check_coulomb_block(2);
+}
+
+TEST_CASE("forced stick-slip: a block on a spring, pressed onto the tube and shaken along it, runs the steady cycle "
+          "of the exact piecewise solution (Den Hartog 1931)") {
+  // Reference: tests/support/forced_stick_slip (the exact solution phase by phase). The block is
+  // pressed by N along x onto the tube, held by a spring k along the tube and driven by F0 cos(W t).
+  const OdeThread ode_thread;
+  const double dt_s = 1e-3;
+  for (const ctvsim::test::ForcedStickSlipCase c :
+       {ctvsim::test::ForcedStickSlipCase{1000.0, 1e5, 1e4, 0.8, 0.6, 1.2e4, 2.0},
+        ctvsim::test::ForcedStickSlipCase{1000.0, 4e4, 1e4, 0.8, 0.6, 1.5e4, 3.0}}) {
+    CAPTURE(c.stiffness_N_m);
+    const ctvsim::test::ForcedStickSlipCycle reference = ctvsim::test::steady_forced_stick_slip(c);
+    OdeWorld world(block_on_tube(2));
+    const double z0_m = world.p_WG_W().z();
+    FenderContact fender({c.mu_static, c.mu_dynamic, 0.01}, std::nullopt, false, dt_s, world.tube_count());
+    const long steps_per_period = std::lround(reference.period_s / dt_s);
+    const int periods = 30, measured = 5;
+    double z_min_m = 1e300, z_max_m = -1e300;
+    long stuck_steps = 0;
+    for (long k = 0; k < periods * steps_per_period; ++k) {
+      const double t_s = static_cast<double>(k) * dt_s;
+      const double z_m = world.p_WG_W().z() - z0_m;
+      const double along_N = c.force_amplitude_N * std::cos(c.omega_rad_s * t_s) - c.stiffness_N_m * z_m;
+      world.add_wrench_at_G(Eigen::Vector3d(c.normal_N, 0.0, along_N), Eigen::Vector3d::Zero());
+      fender.step(world);
+      if (k >= (periods - measured) * steps_per_period) {
+        z_min_m = std::min(z_min_m, world.p_WG_W().z() - z0_m);
+        z_max_m = std::max(z_max_m, world.p_WG_W().z() - z0_m);
+        stuck_steps += fender.last_step().state == ContactPhase::stick ? 1 : 0;
+      }
+    }
+    const double amplitude_m = 0.5 * (z_max_m - z_min_m);
+    const double stick_time_s = static_cast<double>(stuck_steps) * dt_s / measured;
+    MESSAGE("slip amplitude " << amplitude_m << " m (reference " << reference.slip_amplitude_m << "), stick time "
+                              << stick_time_s << " s per period (reference " << reference.stick_time_s
+                              << "), breaches slide " << fender.diagnostics().max_slide_breach << " stick "
+                              << fender.diagnostics().max_stick_breach);
+    REQUIRE(reference.ever_sticks);
+    CHECK(amplitude_m == doctest::Approx(reference.slip_amplitude_m).scale(0.0).epsilon(0.02));
+    CHECK(stick_time_s == doctest::Approx(reference.stick_time_s).scale(0.0).epsilon(0.02));
+    CHECK(fender.diagnostics().max_slide_breach < 1e-3);
+    CHECK(fender.diagnostics().max_stick_breach < 1e-3);
+  }
 }
 
 TEST_CASE("locks hold sway and yaw exactly and their reactions balance the applied loads") {
@@ -153,9 +216,7 @@ TEST_CASE("speculative contact: a block flying at a tube lands on its surface, n
   const double surface_x_m = -0.4;                                // G's x with the surfaces touching
   int first_touch_step = -1;
   for (int k = 0; k < 10; ++k) {
-    fender.before_step(world);
-    world.step(0.01);
-    fender.after_step(world);
+    fender.step(world);
     if (first_touch_step < 0 && fender.tubes()[0].touching) {
       first_touch_step = k;
     }
@@ -186,7 +247,7 @@ TEST_CASE("rigid fender in low waves: the resting contact is held every step, ne
   while (sim.steps_done() < m.n_steps) {
     REQUIRE(sim.step());
     const double normal_N = sim.fender().normal_N();
-    steps_apart += sim.fender().combined_phase() == ContactPhase::separated ? 1 : 0;
+    steps_apart += sim.fender().last_step().state == ContactPhase::separated ? 1 : 0;
     max_normal_N = std::max(max_normal_N, normal_N);
     min_normal_N = std::min(min_normal_N, normal_N);
     max_surge_load_N = std::max(max_surge_load_N, std::abs(sim.loads().excitation[0]));

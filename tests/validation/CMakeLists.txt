@@ -1,5 +1,9 @@
-# tests/validation/: the shipped paper case (campaigns/hydro) checked against independent recomputation.
+# tests/validation/: the shipped paper case (campaigns/) checked against independent references.
 # About 1 s in Release, 5 s under ASan+UBSan (one coarse mesh at two frequencies).
 ctvsim_add_doctest(test_validation
   SOURCES paper_hydro_test.cpp
   LIBS ctvsim_bem ctvsim_hydro nlohmann_json::nlohmann_json TIMEOUT 120)
+# The paper's CTV on its landing: Coulomb at the fender under a slow push (a few seconds).
+ctvsim_add_doctest(test_validation_contact
+  SOURCES paper_contact_test.cpp
+  LIBS ctvsim_campaign ctvsim_scheduler ctvsim_engine TIMEOUT 300)

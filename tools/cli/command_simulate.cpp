@@ -58,6 +58,8 @@ nlohmann::ordered_json result_json(const engine::RunResult& r) {
                    {"pitch_rms_deg", c.pitch_rms_deg},
                    {"sway_reaction_rms_N", c.sway_reaction_rms_N},
                    {"yaw_reaction_rms_N_m", c.yaw_reaction_rms_N_m},
+                   {"coulomb_slide_breach", c.coulomb_slide_breach},
+                   {"coulomb_stick_breach", c.coulomb_stick_breach},
                    {"energy_cut_frequency", c.energy_cut_frequency},
                    {"energy_cut_direction", c.energy_cut_direction}};
   j["wall_time_s"] = r.wall_time_s;

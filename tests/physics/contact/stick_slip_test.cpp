@@ -49,7 +49,7 @@ TEST_CASE("Coulomb block: sticks to mu_s N, slides at mu_d N with the closed-for
     x_m += dt_s * v_m_s;
     t_s += dt_s;
     const ContactPhase before = phase;
-    phase = ctvsim::contact::next_phase(phase, {true, std::abs(f_N), N_N, std::abs(v_m_s)}, law);
+    phase = ctvsim::contact::phase_after_step(true, std::abs(f_N) >= (1.0 - 1e-12) * bound_N);
     if (before == ContactPhase::stick && phase == ContactPhase::slip && breakaway_pull_N < 0.0) {
       breakaway_pull_N = pull_N;
     }
@@ -79,26 +79,20 @@ TEST_CASE("Coulomb block: sticks to mu_s N, slides at mu_d N with the closed-for
 
 TEST_CASE("stick/slip transitions") {
   const FrictionLaw law{0.8, 0.6, 0.01};
-  using ctvsim::contact::next_phase;
+  using ctvsim::contact::phase_after_step;
+  using ctvsim::contact::phase_at_first_touch;
   CHECK(ctvsim::contact::friction_coefficient(ContactPhase::stick, law) == 0.8);
   CHECK(ctvsim::contact::friction_coefficient(ContactPhase::slip, law) == 0.6);
   CHECK(ctvsim::contact::friction_coefficient(ContactPhase::separated, law) == 0.0);
-  // Losing contact from any phase.
-  CHECK(next_phase(ContactPhase::stick, {false, 0.0, 0.0, 0.0}, law) == ContactPhase::separated);
-  CHECK(next_phase(ContactPhase::slip, {false, 0.0, 0.0, 0.0}, law) == ContactPhase::separated);
+  // Without normal force the fender is off the landing, whatever its friction did.
+  CHECK(phase_after_step(false, false) == ContactPhase::separated);
+  CHECK(phase_after_step(false, true) == ContactPhase::separated);
   // First touch: slow starts stuck, fast starts sliding.
-  CHECK(next_phase(ContactPhase::separated, {true, 0.0, 10.0, 0.005}, law) == ContactPhase::stick);
-  CHECK(next_phase(ContactPhase::separated, {true, 0.0, 10.0, 0.5}, law) == ContactPhase::slip);
-  // Stuck below the static limit stays stuck; at the limit and moving, slips.
-  CHECK(next_phase(ContactPhase::stick, {true, 7.9, 10.0, 0.0}, law) == ContactPhase::stick);
-  CHECK(next_phase(ContactPhase::stick, {true, 8.0, 10.0, 1e-4}, law) == ContactPhase::slip);
-  // At the limit but held exactly still (balance): stays stuck.
-  CHECK(next_phase(ContactPhase::stick, {true, 8.0, 10.0, 0.0}, law) == ContactPhase::stick);
-  // Sliding slowly but still at mu_d N (accelerating away): keeps sliding.
-  CHECK(next_phase(ContactPhase::slip, {true, 6.0, 10.0, 0.001}, law) == ContactPhase::slip);
-  // Held below mu_d N and slow: sticks; held but fast: keeps sliding.
-  CHECK(next_phase(ContactPhase::slip, {true, 3.0, 10.0, 0.001}, law) == ContactPhase::stick);
-  CHECK(next_phase(ContactPhase::slip, {true, 3.0, 10.0, 0.1}, law) == ContactPhase::slip);
+  CHECK(phase_at_first_touch(0.005, law) == ContactPhase::stick);
+  CHECK(phase_at_first_touch(0.5, law) == ContactPhase::slip);
+  // Friction at its bound mu N: the fender slid (stuck: broke away; sliding: goes on); held below: stuck.
+  CHECK(phase_after_step(true, true) == ContactPhase::slip);
+  CHECK(phase_after_step(true, false) == ContactPhase::stick);
 }
 
 TEST_CASE("friction law validation names the bad value") {
