@@ -73,7 +73,7 @@ void FenderContact::add_joints(OdeWorld& world, double limit_N, const Eigen::Vec
     world.add_contact(i, *geometry, surface);
     normal_sum += geometry->normal_W;
   }
-  world.add_friction(FrictionRows{centre_of_pressure_W_m_, normal_sum.normalized(), direction_W, limit_N,
+  world.add_friction(FrictionRows{friction_point_W_m_, normal_sum.normalized(), direction_W, limit_N,
                                   cross_row ? limit_N : 0.0});
 }
 
@@ -112,24 +112,29 @@ void FenderContact::step(OdeWorld& world) {
     return;
   }
 
-  // The friction acts where the tubes' normal forces do on average: the last step's centre of
-  // pressure, or the middle of the active contacts when the fender was not pressed.
-  Eigen::Vector3d weighted = Eigen::Vector3d::Zero(), mean = Eigen::Vector3d::Zero(), n_sum = Eigen::Vector3d::Zero();
-  double weight = 0.0;
-  int active = 0;
+  // The friction acts at the middle of the contacts that carried the last step's normal force (of
+  // the active ones when none did). Not weighted by each tube's share: with sway and yaw locked the
+  // rigid model does not determine how the normal force splits between two tubes (ODE settles it
+  // through its constraint compliance), and a friction point following that split feeds a roll
+  // moment of no physical origin back into it (docs/engine.md).
+  Eigen::Vector3d touching_sum = Eigen::Vector3d::Zero(), active_sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d n_sum = Eigen::Vector3d::Zero();
+  int touching = 0, active = 0;
   for (const TubeContact& tube : tubes_) {
     if (tube.active) {
-      weighted += tube.forces.normal_N * tube.p_W_m;
-      weight += tube.forces.normal_N;
-      mean += tube.p_W_m;
+      active_sum += tube.p_W_m;
       n_sum += tube.normal_W;
       ++active;
+      if (tube.touching) {
+        touching_sum += tube.p_W_m;
+        ++touching;
+      }
     }
   }
-  centre_of_pressure_W_m_ = weight > 0.0 ? Eigen::Vector3d(weighted / weight) : Eigen::Vector3d(mean / active);
+  friction_point_W_m_ = touching > 0 ? Eigen::Vector3d(touching_sum / touching) : Eigen::Vector3d(active_sum / active);
   const Eigen::Vector3d n = n_sum.normalized();
   const Eigen::Vector3d t_vertical = vertical_tangent(n);
-  Eigen::Vector3d v_t = world.point_velocity_W(centre_of_pressure_W_m_);
+  Eigen::Vector3d v_t = world.point_velocity_W(friction_point_W_m_);
   v_t -= v_t.dot(n) * n;
   if (!lateral_friction_) {
     v_t = v_t.dot(t_vertical) * t_vertical;
@@ -184,9 +189,9 @@ void FenderContact::step(OdeWorld& world) {
     world.clear_contacts();
   }
 
-  const bool touching = last_.normal_N > 0.0;
-  const bool slid = touching && contact::at_bound(solve);
-  last_.state = !touching ? ContactPhase::separated : slid ? ContactPhase::slip : ContactPhase::stick;
+  const bool pressed = last_.normal_N > 0.0;
+  const bool slid = pressed && contact::at_bound(solve);
+  last_.state = !pressed ? ContactPhase::separated : slid ? ContactPhase::slip : ContactPhase::stick;
   last_.mu = mu;
   last_.solves = solves;
   normal_before_last_N_ = previous_normal_N;
@@ -194,7 +199,7 @@ void FenderContact::step(OdeWorld& world) {
     slide_direction_W_ = last_.friction_W_N / last_.friction_N;
   }
   record_diagnostics(phase == ContactPhase::slip && slid);
-  phase_ = contact::phase_after_step(touching, slid);
+  phase_ = contact::phase_after_step(pressed, slid);
 }
 
 void FenderContact::record_diagnostics(bool sliding) {

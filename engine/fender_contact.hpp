@@ -1,6 +1,6 @@
 // Step stage 4-5 of the fender on the landing: one normal contact per tube from the fender and tube
 // geometry (rigid with speculative contacts, or the compliant fender as an implicit spring-damper),
-// one friction joint for the fender as a whole at the centre of pressure, and the step solved again
+// one friction joint for the fender as a whole at the middle of its contacts, and the step solved again
 // until that friction obeys Coulomb against the step's own total normal force (docs/engine.md).
 #pragma once
 
@@ -94,7 +94,7 @@ class FenderContact {
   contact::ContactPhase phase_ = contact::ContactPhase::separated;  // phase of the coming step
   FenderStep last_;                                              // the last step
   double normal_before_last_N_ = 0.0;                            // total normal force of the step before it
-  Eigen::Vector3d centre_of_pressure_W_m_ = Eigen::Vector3d::Zero();  // friction point of the last step
+  Eigen::Vector3d friction_point_W_m_ = Eigen::Vector3d::Zero(); // where the friction acts this step
   Eigen::Vector3d slide_direction_W_ = Eigen::Vector3d::UnitZ(); // direction of the last friction force
   CoulombDiagnostics diagnostics_;                               // over the run
 };

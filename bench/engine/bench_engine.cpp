@@ -222,6 +222,7 @@ int main(int argc, char** argv) {
   const auto& xi = m.equilibrium.xi;
   const Eigen::Matrix3d R_eq = rotation_from_euler(xi[3], xi[4], xi[5]);
   int bare_contacts = 0;
+  CoulombDiagnostics bare_coulomb;
   const Timing t_bare = best_of(repeat, [&] {
     OdeWorld world(ode_world_spec(m, m.equilibrium.p_WO_W_m, R_eq));
     FenderContact fender(m.friction, m.compliant, m.lateral_friction, m.dt_s, world.tube_count());
@@ -230,6 +231,7 @@ int main(int argc, char** argv) {
       world.add_wrench_at_G(hold_G.head<3>(), hold_G.tail<3>());
       fender.step(world);
     }
+    bare_coulomb = fender.diagnostics();
     bare_contacts = 0;
     for (const TubeContact& tube : fender.tubes()) {
       bare_contacts += tube.touching ? 1 : 0;
@@ -281,6 +283,14 @@ int main(int argc, char** argv) {
   std::printf("  real-time factor                       %8.0f %8.0f\n", record_s / t_run.cpu_s, record_s / t_run.wall_s);
   std::printf("  run / bare ODE loop                    %8.2f %8.2f   (bare loop: %d tubes touching at the end)\n",
               t_run.cpu_s / t_bare.cpu_s, t_run.wall_s / t_bare.wall_s, bare_contacts);
+  const auto print_coulomb = [&](const char* what, const CoulombDiagnostics& c) {
+    std::printf("  Coulomb at the fender, %s: slide breach %.2e, stick breach %.2e; %ld sliding, %ld stuck steps; "
+                "%.3f solves per step (at most %d)\n",
+                what, c.max_slide_breach, c.max_stick_breach, c.sliding_steps, c.stuck_steps,
+                static_cast<double>(c.solves) / static_cast<double>(m.n_steps), c.max_solves);
+  };
+  print_coulomb("the run", sim.fender().diagnostics());
+  print_coulomb("bare loop", bare_coulomb);
   std::printf("  peak memory (process): %.1f MB after the model build, %.1f MB after the runs (a run adds %.1f MB)\n",
               rss_model_MB, rss_run_MB, rss_run_MB - rss_model_MB);
   return 0;

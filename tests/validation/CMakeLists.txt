@@ -5,5 +5,5 @@ ctvsim_add_doctest(test_validation
   LIBS ctvsim_bem ctvsim_hydro nlohmann_json::nlohmann_json TIMEOUT 120)
 # The paper's CTV on its landing: Coulomb at the fender under a slow push (a few seconds).
 ctvsim_add_doctest(test_validation_contact
-  SOURCES paper_contact_test.cpp
+  SOURCES paper_contact_test.cpp ../engine/ode_process.cpp
   LIBS ctvsim_campaign ctvsim_scheduler ctvsim_engine TIMEOUT 300)

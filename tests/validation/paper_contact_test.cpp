@@ -10,6 +10,7 @@
 
 #include "engine/model.hpp"
 #include "engine/ode_runtime.hpp"
+#include "engine/rigid_body.hpp"
 #include "engine/simulation.hpp"
 #include "scheduler/engine_job.hpp"
 #include "tools/campaign/campaign_reader.hpp"
@@ -25,7 +26,8 @@ struct PushOutcome {
   double predicted_push_N = 0.0;                                 // where Coulomb and statics put it
   double ratio_at_breakaway = 0.0;                               // |F_t| / (mu_s N) in that step
   double max_ratio_before = 0.0;                                 // largest |F_t| / (mu_s N) while stuck
-  double max_creep_m = 0.0;                                      // contact point travel before breakaway
+  double max_creep_m = 0.0;                                      // travel of the vessel's point at the contact
+                                                                 // before breakaway
   double max_slide_dev = 0.0;                                    // largest ||F_t| / (mu_d N) - 1| after it
   engine::CoulombDiagnostics diagnostics;
 };
@@ -44,12 +46,22 @@ PushOutcome push(const engine::Model& model, double sign, double rate_N_s) {
   }
   const double hold0_N = sim.fender().friction_vertical_N();
   const double z0_m = sim.fender_position_W().z();
+  // The vessel's material point at the contact, in B from O: held by the friction while stuck (the
+  // vessel may turn about it, which moves the fender's axis but not this point).
+  const auto pose = [&](const engine::Vector6d& xi, Eigen::Vector3d& p_WO_W_m) {
+    p_WO_W_m = m.p_WO_hs_W_m + xi.head<3>();
+    return engine::rotation_from_euler(xi[3], xi[4], xi[5]);
+  };
+  Eigen::Vector3d p_WO_W_m;
+  Eigen::Matrix3d R_WB = pose(sim.displacement(), p_WO_W_m);
+  const Eigen::Vector3d p_OP_B_m = R_WB.transpose() * (point - p_WO_W_m);
   PushOutcome out;
   double t_s = 0.0;
   bool slid = false;
   while (sim.steps_done() < m.n_steps) {
     const double push_N = sign * rate_N_s * t_s;
     sim.add_external_force(Eigen::Vector3d(0.0, 0.0, push_N), point);
+    const ContactPhase phase_of_step = sim.fender().phase();
     REQUIRE(sim.step());
     t_s += m.dt_s;
     const engine::FenderStep& step = sim.fender().last_step();
@@ -63,9 +75,10 @@ PushOutcome push(const engine::Model& model, double sign, double rate_N_s) {
         out.predicted_push_N = hold0_N + sign * m.friction.mu_static * step.normal_N;
       } else {
         out.max_ratio_before = std::max(out.max_ratio_before, ratio);
-        out.max_creep_m = std::max(out.max_creep_m, std::abs(sim.fender_position_W().z() - z0_m));
+        R_WB = pose(sim.displacement(), p_WO_W_m);
+        out.max_creep_m = std::max(out.max_creep_m, ((p_WO_W_m + R_WB * p_OP_B_m) - point).norm());
       }
-    } else if (step.state == ContactPhase::slip && sim.fender().phase() == ContactPhase::slip) {
+    } else if (step.state == ContactPhase::slip && phase_of_step == ContactPhase::slip) {
       out.max_slide_dev = std::max(out.max_slide_dev,
                                    std::abs(step.friction_N / (m.friction.mu_dynamic * step.normal_N) - 1.0));
       if (std::abs(sim.fender_position_W().z() - z0_m) > 0.5) {
