@@ -7,3 +7,7 @@ ctvsim_add_doctest(test_validation
 ctvsim_add_doctest(test_validation_contact
   SOURCES paper_contact_test.cpp ../engine/ode_process.cpp
   LIBS ctvsim_campaign ctvsim_scheduler ctvsim_engine TIMEOUT 300)
+# The paper's CTV at dt 0.01 and 0.005 s, 20 runs each (about 15 s in Release): Release only.
+ctvsim_add_doctest(test_validation_time_step
+  SOURCES paper_time_step_test.cpp ../engine/ode_process.cpp
+  LIBS ctvsim_campaign ctvsim_scheduler ctvsim_engine NO_SANITIZE TIMEOUT 600)
