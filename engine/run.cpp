@@ -69,8 +69,9 @@ RunResult run(const Model& model, const JobKey& key, bool keep_series, double se
     in.roll_eq_deg = eq.xi[3] * kDeg;
     in.heave_eq_m = eq.xi[2];
     in.pitch_eq_deg = eq.xi[4] * kDeg;
-    const criteria::CriteriaParameters parameters{m.inputs.criteria.slip_threshold_m,
-                                                  m.inputs.vessel.propulsion.bollard_pull_N};
+    const criteria::CriteriaParameters parameters{.slip_threshold_m = m.inputs.criteria.slip_threshold_m,
+                                                  .slip_min_stick_s = m.inputs.criteria.slip_min_stick_s,
+                                                  .bollard_pull_N = m.inputs.vessel.propulsion.bollard_pull_N};
     result.criteria = criteria::compute_run_criteria(in, parameters);
     result.criteria.energy_cut_frequency = simulation.energy_cut_frequency();
     result.criteria.energy_cut_direction = simulation.energy_cut_direction();

@@ -27,8 +27,8 @@ struct RunCriteria {
   int slip_events = 0;
   int slips_over_threshold = 0;
   double total_slid_m = 0.0;
-  double max_slip_m = 0.0;                                       // largest |z_c(end) - z_c(start)| of an event
-  double max_excursion_m = 0.0;                                  // largest excursion inside an event
+  double max_slip_m = 0.0;                                       // largest event size: max |z_c - z_c(start)|
+  double max_excursion_m = 0.0;                                  // equals max_slip_m (kept as a database column)
   double stick_fraction = 0.0;                                   // of the analysed time
   int contact_losses = 0;
   double mean_normal_N = 0.0;

@@ -260,7 +260,9 @@ int main(int argc, char** argv) {
     cs.F_y_hydro_N = signals.F_y_hydro_N;
     cs.sway_reaction_N = signals.sway_reaction_N;
     cs.yaw_reaction_N_m = signals.yaw_reaction_N_m;
-    criteria::compute_run_criteria(cs, {0.3, in.vessel.propulsion.bollard_pull_N});
+    criteria::compute_run_criteria(cs, {.slip_threshold_m = in.criteria.slip_threshold_m,
+                                        .slip_min_stick_s = in.criteria.slip_min_stick_s,
+                                        .bollard_pull_N = in.vessel.propulsion.bollard_pull_N});
   });
   const double record_s = in.simulation.ramp_s + in.simulation.duration_s;
   const long components = m.discretisation.omega_rad_s.size() * m.discretisation.beta_rad.size();

@@ -47,7 +47,8 @@ RunCriteria compute_run_criteria(const CriteriaSignals& s, const CriteriaParamet
   c.waves = zero_upcrossing_wave_count(crossings);
   const double wave_denominator = static_cast<double>(std::max(c.waves, 1));
 
-  const std::vector<SlipEvent> events = find_slip_events(s.z_contact_W_m, s.contact_state);
+  const std::vector<SlipEvent> events =
+      find_slip_events(s.t_s, s.z_contact_W_m, s.contact_state, parameters.slip_min_stick_s);
   c.slip_events = static_cast<int>(events.size());
   for (const SlipEvent& e : events) {
     if (e.size_m > parameters.slip_threshold_m) {
@@ -55,8 +56,8 @@ RunCriteria compute_run_criteria(const CriteriaSignals& s, const CriteriaParamet
     }
     c.total_slid_m += e.path_length_m;
     c.max_slip_m = std::max(c.max_slip_m, e.size_m);
-    c.max_excursion_m = std::max(c.max_excursion_m, e.max_excursion_m);
   }
+  c.max_excursion_m = c.max_slip_m;
   c.friction = c.slips_over_threshold / wave_denominator;
   c.friction_carbon_trust =
       waves_with_contact_motion_over(s.t_s, s.z_contact_W_m, crossings, parameters.slip_threshold_m) /

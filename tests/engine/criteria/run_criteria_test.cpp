@@ -81,7 +81,7 @@ struct SyntheticRun {
   }
 };
 
-const CriteriaParameters kParameters{0.3, kBollardPull_N};
+const CriteriaParameters kParameters{.slip_threshold_m = 0.3, .slip_min_stick_s = 0.1, .bollard_pull_N = kBollardPull_N};
 
 }  // namespace
 
@@ -104,7 +104,7 @@ TEST_CASE("synthetic run: every criterion against its hand-worked value") {
   CHECK(c.friction_carbon_trust == doctest::Approx(2.0 / 59.0).epsilon(1e-14));
   CHECK(c.total_slid_m == doctest::Approx(0.5 + 0.1 + 0.35 + 0.4).epsilon(1e-12));
   CHECK(c.max_slip_m == doctest::Approx(0.5).epsilon(1e-12));
-  CHECK(c.max_excursion_m == doctest::Approx(0.5).epsilon(1e-12));
+  CHECK(c.max_excursion_m == c.max_slip_m);
   // Not stuck: 19 + 9 + 49 + 99 samples of 0.1 s.
   CHECK(c.stick_fraction == doctest::Approx(1.0 - 17.6 / 600.0).epsilon(1e-12));
   CHECK(c.contact_losses == 1);
@@ -165,12 +165,37 @@ TEST_CASE("a run that starts mid-slip counts the slide seen in the window") {
   CHECK(c.slips_over_threshold == 1);
 }
 
+TEST_CASE("the minimum stick time decides whether two slides with a stop between are one slip") {
+  // 0.2 m up, held for one sample (0.1 s), 0.2 m further up: two slips under the threshold when a
+  // 0.1 s stop ends a slip, one of 0.4 m over it when a stop must last 0.2 s.
+  const SyntheticRun run({{1000, 1003, 0.0, 0.2, 2}, {1003, 1006, 0.2, 0.4, 2}});
+  const RunCriteria split = compute_run_criteria(run.signals(), kParameters);
+  CHECK(split.slip_events == 2);
+  CHECK(split.slips_over_threshold == 0);
+  CHECK(split.max_slip_m == doctest::Approx(0.2));
+  CriteriaParameters longer = kParameters;
+  longer.slip_min_stick_s = 0.2;
+  const RunCriteria joined = compute_run_criteria(run.signals(), longer);
+  CHECK(joined.slip_events == 1);
+  CHECK(joined.slips_over_threshold == 1);
+  CHECK(joined.max_slip_m == doctest::Approx(0.4));
+  CHECK(joined.friction == doctest::Approx(1.0 / 59.0));
+}
+
 TEST_CASE("bad input is refused with the signal's or parameter's name") {
   SyntheticRun run({});
-  CHECK_THROWS_WITH_AS(compute_run_criteria(run.signals(), CriteriaParameters{0.3, 0.0}),
-                       doctest::Contains("bollard_pull_N"), std::invalid_argument);
-  CHECK_THROWS_WITH_AS(compute_run_criteria(run.signals(), CriteriaParameters{-1.0, kBollardPull_N}),
-                       doctest::Contains("slip_threshold_m"), std::invalid_argument);
+  CriteriaParameters no_pull = kParameters;
+  no_pull.bollard_pull_N = 0.0;
+  CHECK_THROWS_WITH_AS(compute_run_criteria(run.signals(), no_pull), doctest::Contains("bollard_pull_N"),
+                       std::invalid_argument);
+  CriteriaParameters negative_threshold = kParameters;
+  negative_threshold.slip_threshold_m = -1.0;
+  CHECK_THROWS_WITH_AS(compute_run_criteria(run.signals(), negative_threshold), doctest::Contains("slip_threshold_m"),
+                       std::invalid_argument);
+  CriteriaParameters negative_stick = kParameters;
+  negative_stick.slip_min_stick_s = -0.1;
+  CHECK_THROWS_WITH_AS(compute_run_criteria(run.signals(), negative_stick), doctest::Contains("slip_min_stick_s"),
+                       std::invalid_argument);
   run.roll.pop_back();
   CHECK_THROWS_WITH_AS(compute_run_criteria(run.signals(), kParameters), doctest::Contains("roll_deg"),
                        std::invalid_argument);
