@@ -133,11 +133,13 @@ engine::OperationSpec read_operation(ObjectReader& campaign) {
   return operation;
 }
 
-// Reads "criteria": the slip threshold and the three limits.
+// Reads "criteria": the slip threshold, the stop that ends a slip event and the three limits.
 engine::CriteriaSpec read_criteria(ObjectReader& campaign) {
   engine::CriteriaSpec criteria;
   SectionReader reader(campaign, "criteria");
   criteria.slip_threshold_m = reader->number("slip_threshold_m", criteria.slip_threshold_m, Interval::positive(), "m");
+  criteria.slip_min_stick_s =
+      reader->number("slip_min_stick_s", criteria.slip_min_stick_s, Interval::closed(0.0, 10.0), "s");
   criteria.friction_limit =
       reader->number("friction_limit", criteria.friction_limit, Interval::open_closed(0.0, 1.0), "fraction of waves");
   criteria.roll_rms_limit_deg =

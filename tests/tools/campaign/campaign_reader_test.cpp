@@ -67,11 +67,13 @@ TEST_CASE("a minimal campaign gets every default") {
   CHECK(c.waves.energy_cut == defaults.waves.energy_cut);
   CHECK(c.operation.thrust_fraction == defaults.operation.thrust_fraction);
   CHECK(c.criteria.roll_rms_limit_deg == defaults.criteria.roll_rms_limit_deg);
+  CHECK(c.criteria.slip_min_stick_s == 0.1);
   CHECK(c.output.database == (fixtures_dir() / "campaign.sqlite").lexically_normal());
   const Json resolved = Json::parse(c.resolved_json);
   CHECK(resolved["sea_states"][0]["spreading_s"] == "long_crested");
   CHECK(resolved["simulation"]["ramp_s"] == 30.0);
   CHECK(resolved["waves"]["directions"] == 21);
+  CHECK(resolved["criteria"]["slip_min_stick_s"] == 0.1);
   CHECK(resolved["output"]["database"] == "campaign.sqlite");
   CHECK(resolved["early_stop"].is_null());
 }
@@ -267,6 +269,14 @@ TEST_CASE("rule: other section ranges") {
                      "(0, 1]");
   check_single_error(with(campaign, "/criteria/slip_threshold_m", 0), "campaign.json", "/criteria/slip_threshold_m",
                      "> 0");
+  check_single_error(with(campaign, "/criteria/slip_min_stick_s", -0.01), "campaign.json",
+                     "/criteria/slip_min_stick_s", "[0, 10]");
+  check_single_error(with(campaign, "/criteria/slip_min_stick_s", 10.5), "campaign.json",
+                     "/criteria/slip_min_stick_s", "[0, 10]");
+  check_single_error(with(campaign, "/criteria/slip_min_stick_s", "long"), "campaign.json",
+                     "/criteria/slip_min_stick_s", "[0, 10]");
+  check_valid(with(campaign, "/criteria/slip_min_stick_s", 0));
+  CHECK(parse_fixture(with(campaign, "/criteria/slip_min_stick_s", 0.25)).criteria.slip_min_stick_s == 0.25);
   check_single_error(with(campaign, "/simulation/memory_s", 0), "campaign.json", "/simulation/memory_s", "> 0");
   check_single_error(with(campaign, "/site/water_density_kg_m3", -1), "campaign.json", "/site/water_density_kg_m3",
                      "> 0");
