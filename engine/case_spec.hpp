@@ -151,6 +151,8 @@ struct CriteriaSpec {
   double slip_threshold_m = 0.3;                                 // one ladder rung
   double slip_min_stick_s = 0.1;                                 // a stop this long ends a slip event (>= 0)
   double friction_limit = 0.05;                                  // Gamma_f limit (fraction)
+  double carbon_trust_limit = 0.05;                              // Carbon Trust form limit: 95% of waves without
+                                                                 // a slide above the threshold (fraction)
   double roll_rms_limit_deg = 3.0;                               // Gamma_r limit
   double lateral_limit = 0.15;                                   // Gamma_l indicative limit (fraction of BP)
 };

@@ -133,7 +133,7 @@ engine::OperationSpec read_operation(ObjectReader& campaign) {
   return operation;
 }
 
-// Reads "criteria": the slip threshold, the stop that ends a slip event and the three limits.
+// Reads "criteria": the slip threshold, the stop that ends a slip event and the four limits.
 engine::CriteriaSpec read_criteria(ObjectReader& campaign) {
   engine::CriteriaSpec criteria;
   SectionReader reader(campaign, "criteria");
@@ -142,6 +142,8 @@ engine::CriteriaSpec read_criteria(ObjectReader& campaign) {
       reader->number("slip_min_stick_s", criteria.slip_min_stick_s, Interval::closed(0.0, 10.0), "s");
   criteria.friction_limit =
       reader->number("friction_limit", criteria.friction_limit, Interval::open_closed(0.0, 1.0), "fraction of waves");
+  criteria.carbon_trust_limit = reader->number("carbon_trust_limit", criteria.carbon_trust_limit,
+                                               Interval::open_closed(0.0, 1.0), "fraction of waves");
   criteria.roll_rms_limit_deg =
       reader->number("roll_rms_limit_deg", criteria.roll_rms_limit_deg, Interval::positive(), "deg");
   criteria.lateral_limit =

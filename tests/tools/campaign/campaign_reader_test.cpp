@@ -68,12 +68,14 @@ TEST_CASE("a minimal campaign gets every default") {
   CHECK(c.operation.thrust_fraction == defaults.operation.thrust_fraction);
   CHECK(c.criteria.roll_rms_limit_deg == defaults.criteria.roll_rms_limit_deg);
   CHECK(c.criteria.slip_min_stick_s == 0.1);
+  CHECK(c.criteria.carbon_trust_limit == 0.05);
   CHECK(c.output.database == (fixtures_dir() / "campaign.sqlite").lexically_normal());
   const Json resolved = Json::parse(c.resolved_json);
   CHECK(resolved["sea_states"][0]["spreading_s"] == "long_crested");
   CHECK(resolved["simulation"]["ramp_s"] == 30.0);
   CHECK(resolved["waves"]["directions"] == 21);
   CHECK(resolved["criteria"]["slip_min_stick_s"] == 0.1);
+  CHECK(resolved["criteria"]["carbon_trust_limit"] == 0.05);
   CHECK(resolved["output"]["database"] == "campaign.sqlite");
   CHECK(resolved["early_stop"].is_null());
 }
@@ -267,6 +269,12 @@ TEST_CASE("rule: other section ranges") {
   check_single_error(with(campaign, "/waves/directions", 0), "campaign.json", "/waves/directions", "[1, 1000]");
   check_single_error(with(campaign, "/criteria/friction_limit", 1.5), "campaign.json", "/criteria/friction_limit",
                      "(0, 1]");
+  check_single_error(with(campaign, "/criteria/carbon_trust_limit", 0), "campaign.json",
+                     "/criteria/carbon_trust_limit", "(0, 1]");
+  check_single_error(with(campaign, "/criteria/carbon_trust_limit", 1.01), "campaign.json",
+                     "/criteria/carbon_trust_limit", "(0, 1]");
+  check_valid(with(campaign, "/criteria/carbon_trust_limit", 1));
+  CHECK(parse_fixture(with(campaign, "/criteria/carbon_trust_limit", 0.1)).criteria.carbon_trust_limit == 0.1);
   check_single_error(with(campaign, "/criteria/slip_threshold_m", 0), "campaign.json", "/criteria/slip_threshold_m",
                      "> 0");
   check_single_error(with(campaign, "/criteria/slip_min_stick_s", -0.01), "campaign.json",
