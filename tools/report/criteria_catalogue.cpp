@@ -10,16 +10,16 @@ namespace {
 
 using engine::RunCriteria;
 
-const std::array<Quantity, 3> kCriteria{{
+const std::array<Quantity, 4> kCriteria{{
     {"friction", "Friction Gamma_f", "friction", DisplayUnit::percent, [](const RunCriteria& c) { return c.friction; }},
+    {"friction_carbon_trust", "Friction, Carbon Trust form", "carbon-trust", DisplayUnit::percent,
+     [](const RunCriteria& c) { return c.friction_carbon_trust; }},
     {"roll_rms_deg", "Roll RMS Gamma_r", "roll", DisplayUnit::degrees,
      [](const RunCriteria& c) { return c.roll_rms_deg; }},
     {"lateral", "Lateral Gamma_l", "lateral", DisplayUnit::percent, [](const RunCriteria& c) { return c.lateral; }},
 }};
 
-const std::array<Quantity, 12> kFigures{{
-    {"friction_carbon_trust", "Friction, Carbon Trust form", "carbon-trust", DisplayUnit::percent,
-     [](const RunCriteria& c) { return c.friction_carbon_trust; }},
+const std::array<Quantity, 11> kFigures{{
     {"waves", "Zero up-crossing waves", "waves", DisplayUnit::count,
      [](const RunCriteria& c) { return double(c.waves); }},
     {"slip_events", "Slip events", "slips", DisplayUnit::count,
@@ -51,13 +51,17 @@ double criterion_limit(const engine::CriteriaSpec& limits, const std::string& ke
   if (key == "friction") {
     return limits.friction_limit;
   }
+  if (key == "friction_carbon_trust") {
+    return limits.carbon_trust_limit;
+  }
   if (key == "roll_rms_deg") {
     return limits.roll_rms_limit_deg;
   }
   if (key == "lateral") {
     return limits.lateral_limit;
   }
-  throw std::invalid_argument("report: no limit for '" + key + "'; criteria are friction, roll_rms_deg, lateral");
+  throw std::invalid_argument("report: no limit for '" + key +
+                              "'; criteria are friction, friction_carbon_trust, roll_rms_deg, lateral");
 }
 
 double display_factor(DisplayUnit unit) { return unit == DisplayUnit::percent ? 100.0 : 1.0; }

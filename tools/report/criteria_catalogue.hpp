@@ -1,4 +1,4 @@
-// The quantities the report summarises: the three criteria with limits, and per-run figures.
+// The quantities the report summarises: the four criteria with limits, and per-run figures.
 #pragma once
 
 #include <span>
@@ -27,13 +27,15 @@ struct Quantity {
   double (*value)(const engine::RunCriteria&);       // the per-run value in SI or as a fraction
 };
 
-// The three acceptance criteria, in report order: friction, roll_rms_deg, lateral.
+// The four acceptance criteria, in report order: friction (Gamma_f), friction_carbon_trust (the
+// Carbon Trust form), roll_rms_deg, lateral.
 std::span<const Quantity> criteria_quantities();
 
-// Per-run figures reported with statistics but no limit (Carbon Trust friction, slips, contact ...).
+// Per-run figures reported with statistics but no limit (waves, slips, contact, motions ...).
 std::span<const Quantity> figure_quantities();
 
-// The limit of criterion KEY in the campaign's criteria ("friction", "roll_rms_deg", "lateral").
+// The limit of criterion KEY in the campaign's criteria ("friction", "friction_carbon_trust",
+// "roll_rms_deg", "lateral"); throws std::invalid_argument for any other key.
 double criterion_limit(const engine::CriteriaSpec& limits, const std::string& key);
 
 // Factor from stored value to displayed value (100 for percent, else 1).

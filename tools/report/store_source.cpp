@@ -33,6 +33,7 @@ engine::CriteriaSpec criteria_limits_from_json(const std::string& resolved_json)
   };
   read("slip_threshold_m", limits.slip_threshold_m);
   read("friction_limit", limits.friction_limit);
+  read("carbon_trust_limit", limits.carbon_trust_limit);
   read("roll_rms_limit_deg", limits.roll_rms_limit_deg);
   read("lateral_limit", limits.lateral_limit);
   return limits;

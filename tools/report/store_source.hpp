@@ -12,7 +12,8 @@
 namespace ctvsim::report {
 
 // The campaign's criteria limits from its resolved JSON ("criteria": slip_threshold_m, friction_limit,
-// roll_rms_limit_deg, lateral_limit); absent keys keep CriteriaSpec's defaults. Throws
+// carbon_trust_limit, roll_rms_limit_deg, lateral_limit); absent keys keep CriteriaSpec's defaults (a
+// database written before carbon_trust_limit existed gets 0.05). Throws
 // std::invalid_argument when the text is not JSON or a present key is not a positive number.
 engine::CriteriaSpec criteria_limits_from_json(const std::string& resolved_json);
 

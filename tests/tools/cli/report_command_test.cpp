@@ -64,14 +64,15 @@ Outcome run_ctvsim(const std::string& args, const fs::path& dir) {
 // Friction of run SEED in case HEADING_INDEX of the test database.
 double friction_of(int heading_index, int seed) { return 0.01 + 0.004 * seed + 0.02 * heading_index; }
 
-// Writes a database of one sea state, headings 0 and 90 deg, 5 runs each (seed 4 at 90 deg failed;
+// Writes a database of one sea state, headings 0 and 90 deg, 5 runs each, the Carbon Trust form
+// 0.01 seed + 0.02 heading_index against a limit of 0.03 (seed 4 at 90 deg failed;
 // seed 3 at 0 deg with a stored time series). Every run of the last ALL_FAILED_HEADINGS headings
 // fails instead: seeds 0-2 blow up at t = 10 + seed s, seeds 3-4 diverge.
 void write_database(const fs::path& db, int all_failed_headings = 0) {
   store::CampaignRecord campaign;
   campaign.name = "report-cli";
   campaign.fingerprint = "cafe";
-  campaign.resolved_json = R"({"criteria": {"friction_limit": 0.04}})";
+  campaign.resolved_json = R"({"criteria": {"friction_limit": 0.04, "carbon_trust_limit": 0.03}})";
   campaign.runs_per_case = 5;
   campaign.series_policy = store::SeriesPolicy::all;
   for (int h = 0; h < 2; ++h) {
@@ -91,6 +92,7 @@ void write_database(const fs::path& db, int all_failed_headings = 0) {
       engine::RunResult r;
       r.key = engine::JobKey{0, 0, h, 90.0 * h, static_cast<std::uint64_t>(seed)};
       r.criteria.friction = friction_of(h, seed);
+      r.criteria.friction_carbon_trust = 0.01 * seed + 0.02 * h;
       r.criteria.roll_rms_deg = 0.5 + 0.1 * seed;
       r.criteria.lateral = 0.1;
       if (h == 1 && seed == 4) {
@@ -153,6 +155,15 @@ TEST_CASE("ctvsim report: JSON statistics equal an independent computation from 
     CHECK(friction["limit"] == 0.04);
     CHECK(friction["pass"] == (mean <= 0.04));
   }
+  // The Carbon Trust form, with the stored campaign's limit: means 0.02 (heading 0, seeds 0-4) and
+  // 0.035 (heading 90, seeds 0-3).
+  const auto& carbon_trust_0 = j["cases"][0]["criteria"]["friction_carbon_trust"];
+  const auto& carbon_trust_90 = j["cases"][1]["criteria"]["friction_carbon_trust"];
+  CHECK(carbon_trust_0["mean"].get<double>() == doctest::Approx(0.02).epsilon(1e-12));
+  CHECK(carbon_trust_0["limit"] == 0.03);
+  CHECK(carbon_trust_0["pass"] == true);
+  CHECK(carbon_trust_90["mean"].get<double>() == doctest::Approx(0.035).epsilon(1e-12));
+  CHECK(carbon_trust_90["pass"] == false);
   CHECK(j["cases"][1]["runs"] == 5);
   CHECK(j["cases"][1]["failed_runs"] == 1);
   CHECK(j["cases"][0]["sea_state"]["spreading_s"] == "long_crested");

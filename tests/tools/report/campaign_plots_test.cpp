@@ -9,7 +9,7 @@
 
 using namespace ctvsim::report;
 
-TEST_CASE("P-plots: one file per sea state with the three criteria side by side") {
+TEST_CASE("P-plots: one file per sea state with the four criteria side by side") {
   const ReportInput input = testing::sample_input();
   const testing::ScratchDir dir;
   const std::vector<PlotFile> files = write_p_plots(summarise_report(input), dir.path());
@@ -18,12 +18,12 @@ TEST_CASE("P-plots: one file per sea state with the three criteria side by side"
   CHECK(files[1].stem == "p_plot_sea_state_2");
   CHECK(files[1].title == "P-plots, Hs 1.75 m, Tp 11.3 s");
   const testing::PngImage png(dir.path() / "p_plot_sea_state_1.png");
-  CHECK(png.width() == 3 * 380);
+  CHECK(png.width() == 4 * 380);
   CHECK(png.find(colours::kRed, 0.1).count > 100);
   CHECK(testing::is_svg(dir.path() / "p_plot_sea_state_2.svg"));
 }
 
-TEST_CASE("convergence plots: one file per sea state, a line per heading in each of six panels") {
+TEST_CASE("convergence plots: one file per sea state, a line per heading in each of eight panels") {
   const ReportInput input = testing::sample_input();
   const testing::ScratchDir dir;
   const std::vector<PlotFile> files = write_convergence_plots(input, dir.path());

@@ -18,7 +18,7 @@ TEST_CASE("every case's criteria equal hand-worked statistics of its ok runs") {
   const CaseSummary& c = summary.cases[1];
   CHECK(c.runs == 6);
   CHECK(c.failed_runs == 0);
-  REQUIRE(c.criteria.size() == 3);
+  REQUIRE(c.criteria.size() == 4);
   const QuantitySummary& friction = c.criteria[0];
   CHECK(friction.key == "friction");
   CHECK(friction.stats.n == 6);
@@ -36,10 +36,15 @@ TEST_CASE("every case's criteria equal hand-worked statistics of its ok runs") {
   CHECK(friction.stats.ci95_high == doctest::Approx(0.025 + half).epsilon(1e-9));
   CHECK(*friction.limit == 0.05);
   CHECK(friction.pass);
-  CHECK(c.criteria[1].key == "roll_rms_deg");
-  CHECK(c.criteria[1].stats.mean == doctest::Approx(0.5 + 0.25 + 0.2).epsilon(1e-13));
-  CHECK(c.criteria[2].key == "lateral");
-  CHECK(c.criteria[2].stats.mean == doctest::Approx(0.075).epsilon(1e-13));
+  // Carbon Trust form = 0.005 + 0.001 seed: mean 0.0075, against its own limit.
+  CHECK(c.criteria[1].key == "friction_carbon_trust");
+  CHECK(c.criteria[1].stats.mean == doctest::Approx(0.0075).epsilon(1e-13));
+  CHECK(*c.criteria[1].limit == 0.05);
+  CHECK(c.criteria[1].pass);
+  CHECK(c.criteria[2].key == "roll_rms_deg");
+  CHECK(c.criteria[2].stats.mean == doctest::Approx(0.5 + 0.25 + 0.2).epsilon(1e-13));
+  CHECK(c.criteria[3].key == "lateral");
+  CHECK(c.criteria[3].stats.mean == doctest::Approx(0.075).epsilon(1e-13));
   CHECK(c.passes_all());
 }
 
@@ -52,16 +57,19 @@ TEST_CASE("failed runs are counted and left out of the statistics") {
   // friction = 0.02 + 0.02 + 0.002 seed, seeds 0..4: mean 0.044.
   CHECK(c.criteria[0].stats.mean == doctest::Approx(0.044).epsilon(1e-13));
   CHECK(c.criteria[0].pass);
+  // Carbon Trust form = 0.015 + 0.001 seed, seeds 0..4: mean 0.017.
+  CHECK(c.criteria[1].stats.n == 5);
+  CHECK(c.criteria[1].stats.mean == doctest::Approx(0.017).epsilon(1e-13));
   // lateral = 0.09 + 0.01 seed, seeds 0..4: mean 0.11, passes the 15% limit.
-  CHECK(c.criteria[2].stats.mean == doctest::Approx(0.11).epsilon(1e-13));
+  CHECK(c.criteria[3].stats.mean == doctest::Approx(0.11).epsilon(1e-13));
 }
 
 TEST_CASE("a mean above its limit fails; a case without ok runs fails") {
   ReportInput input = testing::sample_input();
   input.limits.roll_rms_limit_deg = 0.8;
   ReportSummary summary = summarise_report(input);
-  CHECK(summary.cases[0].criteria[1].pass);        // roll mean 0.75
-  CHECK_FALSE(summary.cases[1].criteria[1].pass);  // roll mean 0.95
+  CHECK(summary.cases[0].criteria[2].pass);        // roll mean 0.75
+  CHECK_FALSE(summary.cases[1].criteria[2].pass);  // roll mean 0.95
   CHECK_FALSE(summary.cases[1].passes_all());
   for (ReportRun& run : input.runs) {
     if (run.case_id == 0) {
@@ -73,9 +81,23 @@ TEST_CASE("a mean above its limit fails; a case without ok runs fails") {
   CHECK_FALSE(summary.cases[0].criteria[0].pass);
 }
 
-TEST_CASE("figures carry statistics without a limit") {
+TEST_CASE("the Carbon Trust form passes or fails on its own limit, and with it the case") {
+  ReportInput input = testing::sample_input();
+  input.limits.carbon_trust_limit = 0.01;
+  const ReportSummary summary = summarise_report(input);
+  CHECK(summary.cases[0].criteria[1].pass);        // sea state 0: mean 0.0075
+  CHECK(summary.cases[0].passes_all());
+  CHECK_FALSE(summary.cases[3].criteria[1].pass);  // sea state 1: mean 0.0175
+  CHECK(summary.cases[3].criteria[0].pass);        // Gamma_f mean 0.025 still passes
+  CHECK_FALSE(summary.cases[3].passes_all());
+}
+
+TEST_CASE("figures carry statistics without a limit; the Carbon Trust form is a criterion, not a figure") {
   const ReportSummary summary = summarise_report(testing::sample_input());
-  const QuantitySummary& waves = summary.cases[0].figures[1];
+  for (const QuantitySummary& q : summary.cases[0].figures) {
+    CHECK(q.key != "friction_carbon_trust");
+  }
+  const QuantitySummary& waves = summary.cases[0].figures[0];
   CHECK(waves.key == "waves");
   CHECK(waves.stats.mean == doctest::Approx(52.5));
   CHECK_FALSE(waves.limit.has_value());

@@ -37,8 +37,10 @@ TEST_CASE("the page shows every plot, a table per sea state and escapes the camp
   CHECK(html.find("<img src=\"p_plot_sea_state_1.png\"") != std::string::npos);
   CHECK(html.find("href=\"time_series.svg\"") != std::string::npos);
   CHECK(count_of(html, "<h3>Sea state") == 2 + 2);  // statistics and figures tables
-  // 6 cases x 3 criteria rows, each with a pass cell.
-  CHECK(count_of(html, "<td class=\"pass\">yes</td>") == 18);
+  // 6 cases x 4 criteria rows, each with a pass cell.
+  CHECK(count_of(html, "<td class=\"pass\">yes</td>") == 24);
+  CHECK(count_of(html, "Friction, Carbon Trust form [%]</td>") == 6);
+  CHECK(html.find("<th>Friction, Carbon Trust form</th>") == std::string::npos);  // not among the figures
   CHECK(html.find("<h2>Operability</h2>") != std::string::npos);
   // The figures' means: waves = 50 + seed gives 52.5 over seeds 0..5, 52 in the case whose seed 5 failed.
   CHECK(html.find("<th>Zero up-crossing waves</th>") != std::string::npos);

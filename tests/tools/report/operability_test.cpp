@@ -3,6 +3,7 @@
 
 #include <doctest/doctest.h>
 
+#include "tests/tools/report/sample_input.hpp"
 #include "tests/tools/report/test_files.hpp"
 
 using namespace ctvsim::report;
@@ -84,6 +85,21 @@ TEST_CASE("the limiting criteria are the ones failing at the first failing heigh
   REQUIRE(table.rows.size() == 1);
   CHECK(*table.rows[0].limit_m[0] == 1.0);
   CHECK(table.rows[0].limited_by[0] == "roll + lateral");
+}
+
+TEST_CASE("the Carbon Trust form limits operability like the other criteria") {
+  // Sample campaign: Hs 1 m and 1.75 m; with a 1% Carbon Trust limit the 1.75 m cases fail on it alone
+  // (means 1.75%, 1.75%, 1.7%), every other criterion passing.
+  ReportInput input = testing::sample_input();
+  input.limits.carbon_trust_limit = 0.01;
+  const OperabilityTable table = operability_table(summarise_report(input));
+  REQUIRE(table.rows.size() == 1);
+  CHECK(table.rows[0].limited_by == std::vector<std::string>{"carbon-trust", "carbon-trust", "carbon-trust"});
+  for (const std::optional<double>& limit : table.rows[0].limit_m) {
+    CHECK(limit == std::optional<double>(1.0));
+  }
+  CHECK(operability_markdown(table).find("| 1 m, carbon-trust | 1 m, carbon-trust | 1 m, carbon-trust |") !=
+        std::string::npos);
 }
 
 TEST_CASE("one sea state has no operability table") {

@@ -41,9 +41,16 @@ TEST_CASE("JSON has the INTERFACE.md keys in order, with fractions") {
   CHECK(friction["limit"] == 0.05);
   CHECK(friction["pass"] == true);
   CHECK(friction["ci95"].size() == 2);
-  CHECK(c["criteria"].size() == 3);
-  CHECK(c["criteria"].contains("roll_rms_deg"));
-  CHECK(c["criteria"].contains("lateral"));
+  std::vector<std::string> criteria;
+  for (const auto& item : c["criteria"].items()) {
+    criteria.push_back(item.key());
+  }
+  CHECK(criteria == std::vector<std::string>{"friction", "friction_carbon_trust", "roll_rms_deg", "lateral"});
+  const auto& carbon_trust = c["criteria"]["friction_carbon_trust"];
+  CHECK(carbon_trust["mean"].get<double>() == doctest::Approx(0.0075).epsilon(1e-13));
+  CHECK(carbon_trust["limit"] == 0.05);
+  CHECK(carbon_trust["pass"] == true);
+  CHECK_FALSE(c["figures"].contains("friction_carbon_trust"));
   CHECK_FALSE(c["figures"]["waves"].contains("limit"));
 }
 

@@ -8,8 +8,9 @@
 
 namespace ctvsim::report::testing {
 
-// friction of run (k, h, seed) = 0.01 (k + 1) + 0.002 seed + 0.01 h;  roll = 0.5 + 0.1 seed + 0.2 h;
-// lateral = 0.05 + 0.04 k + 0.01 seed. Case (1, 2) has its seed 5 failed.
+// friction of run (k, h, seed) = 0.01 (k + 1) + 0.002 seed + 0.01 h;  Carbon Trust form = 0.005 + 0.01 k
+// + 0.001 seed;  roll = 0.5 + 0.1 seed + 0.2 h;  lateral = 0.05 + 0.04 k + 0.01 seed. Case (1, 2) has its
+// seed 5 failed.
 inline ReportInput sample_input() {
   ReportInput input;
   input.campaign_name = "synthetic";
@@ -31,6 +32,7 @@ inline ReportInput sample_input() {
         run.case_id = c.case_id;
         run.seed = static_cast<std::uint64_t>(seed);
         run.criteria.friction = 0.01 * (k + 1) + 0.002 * seed + 0.01 * h;
+        run.criteria.friction_carbon_trust = 0.005 + 0.01 * k + 0.001 * seed;
         run.criteria.roll_rms_deg = 0.5 + 0.1 * seed + 0.2 * h;
         run.criteria.lateral = 0.05 + 0.04 * k + 0.01 * seed;
         run.criteria.waves = 50 + seed;

@@ -75,6 +75,7 @@ TEST_CASE("a stored campaign reads back with its limits, cases and runs") {
   CHECK(input.limits.friction_limit == 0.04);
   CHECK(input.limits.roll_rms_limit_deg == 2.5);
   CHECK(input.limits.lateral_limit == 0.15);
+  CHECK(input.limits.carbon_trust_limit == 0.05);  // a campaign stored without the key: the default
   REQUIRE(input.cases.size() == original.cases.size());
   CHECK(input.cases[4].heading_deg == 45.0);
   CHECK(input.cases[4].sea_state.hs_m == 1.75);
@@ -118,6 +119,10 @@ TEST_CASE("criteria limits from the resolved campaign JSON") {
   CHECK(limits.slip_threshold_m == 0.25);
   CHECK(limits.friction_limit == 0.05);
   CHECK(criteria_limits_from_json("{}").roll_rms_limit_deg == 3.0);
+  CHECK(limits.carbon_trust_limit == 0.05);
+  CHECK(criteria_limits_from_json(R"({"criteria": {"carbon_trust_limit": 0.1}})").carbon_trust_limit == 0.1);
+  CHECK_THROWS_WITH_AS(criteria_limits_from_json(R"({"criteria": {"carbon_trust_limit": 0}})"),
+                       doctest::Contains("criteria.carbon_trust_limit = 0"), std::invalid_argument);
   CHECK_THROWS_WITH_AS(criteria_limits_from_json(R"({"criteria": {"friction_limit": "high"}})"),
                        doctest::Contains("criteria.friction_limit"), std::invalid_argument);
   CHECK_THROWS_AS(criteria_limits_from_json("not json"), std::invalid_argument);
