@@ -19,7 +19,7 @@ const std::array<Quantity, 4> kCriteria{{
     {"lateral", "Lateral Gamma_l", "lateral", DisplayUnit::percent, [](const RunCriteria& c) { return c.lateral; }},
 }};
 
-const std::array<Quantity, 11> kFigures{{
+const std::array<Quantity, 13> kFigures{{
     {"waves", "Zero up-crossing waves", "waves", DisplayUnit::count,
      [](const RunCriteria& c) { return double(c.waves); }},
     {"slip_events", "Slip events", "slips", DisplayUnit::count,
@@ -39,6 +39,10 @@ const std::array<Quantity, 11> kFigures{{
     {"pitch_rms_deg", "Pitch RMS", "pitch", DisplayUnit::degrees, [](const RunCriteria& c) { return c.pitch_rms_deg; }},
     {"sway_reaction_rms_N", "Sway lock reaction RMS", "sway", DisplayUnit::newtons,
      [](const RunCriteria& c) { return c.sway_reaction_rms_N; }},
+    {"coulomb_slide_breach", "Coulomb breach while sliding", "slide-breach", DisplayUnit::percent,
+     [](const RunCriteria& c) { return c.coulomb_slide_breach; }},
+    {"coulomb_stick_breach", "Coulomb breach while stuck", "stick-breach", DisplayUnit::percent,
+     [](const RunCriteria& c) { return c.coulomb_stick_breach; }},
 }};
 
 }  // namespace
