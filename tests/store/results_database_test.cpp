@@ -219,4 +219,22 @@ TEST_CASE("time series: 'all' keeps every one (float32), 'worst' only each case'
   }
 }
 
+TEST_CASE("a schema-1 database is migrated to schema 2 when opened for writing, its runs kept") {
+  const auto dir = fresh_directory("store-migrate");
+  const auto campaign = make_campaign("fp-a", 1, 2, 3);
+  write_all(dir / "r.sqlite", campaign);
+  {
+    // What a schema-1 ctvsim wrote: no Coulomb columns, one migration row.
+    Connection conn(dir / "r.sqlite", Connection::Mode::read_write);
+    conn.exec("PRAGMA journal_mode = DELETE; ALTER TABLE runs DROP COLUMN coulomb_slide_breach; "
+              "ALTER TABLE runs DROP COLUMN coulomb_stick_breach; DELETE FROM schema_migrations WHERE version = 2");
+  }
+  CHECK_THROWS_WITH_AS(read_runs(dir / "r.sqlite"), doctest::Contains("older schema version 1"), StoreError);
+  { ResultsDatabase db(dir / "r.sqlite", campaign, OpenPolicy::resume, "0.1.0-test"); }
+  Connection conn(dir / "r.sqlite", Connection::Mode::read_only);
+  CHECK(schema_version(conn) == kSchemaVersion);
+  CHECK(conn.query_int("SELECT count(*) FROM runs WHERE coulomb_slide_breach IS NULL") == 6);
+  CHECK(read_runs(dir / "r.sqlite").size() == 6);
+}
+
 }  // namespace ctvsim::store
