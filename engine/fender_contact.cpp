@@ -112,26 +112,21 @@ void FenderContact::step(OdeWorld& world) {
     return;
   }
 
-  // The friction acts at the middle of the contacts that carried the last step's normal force (of
-  // the active ones when none did). Not weighted by each tube's share: with sway and yaw locked the
-  // rigid model does not determine how the normal force splits between two tubes (ODE settles it
-  // through its constraint compliance), and a friction point following that split feeds a roll
-  // moment of no physical origin back into it (docs/engine.md).
-  Eigen::Vector3d touching_sum = Eigen::Vector3d::Zero(), active_sum = Eigen::Vector3d::Zero();
-  Eigen::Vector3d n_sum = Eigen::Vector3d::Zero();
-  int touching = 0, active = 0;
+  // The friction acts at the middle of this step's active contacts (the tubes within the margin).
+  // Not at the centre of pressure: with sway and yaw locked the rigid model does not determine how
+  // the normal force splits between two tubes (ODE's LCP puts it on either, and switches), and a
+  // friction point following the split would swing the friction's roll moment by F times the tube
+  // spacing from one step to the next (docs/engine.md).
+  Eigen::Vector3d active_sum = Eigen::Vector3d::Zero(), n_sum = Eigen::Vector3d::Zero();
+  int active = 0;
   for (const TubeContact& tube : tubes_) {
     if (tube.active) {
       active_sum += tube.p_W_m;
       n_sum += tube.normal_W;
       ++active;
-      if (tube.touching) {
-        touching_sum += tube.p_W_m;
-        ++touching;
-      }
     }
   }
-  friction_point_W_m_ = touching > 0 ? Eigen::Vector3d(touching_sum / touching) : Eigen::Vector3d(active_sum / active);
+  friction_point_W_m_ = active_sum / active;
   const Eigen::Vector3d n = n_sum.normalized();
   const Eigen::Vector3d t_vertical = vertical_tangent(n);
   Eigen::Vector3d v_t = world.point_velocity_W(friction_point_W_m_);

@@ -123,3 +123,38 @@ TEST_CASE("paper CTV in calm water pushed up and down the landing by a slow ramp
     CHECK(out.diagnostics.max_stick_breach < 0.01);
   }
 }
+
+TEST_CASE("paper CTV, head seas: the held friction moves smoothly from step to step") {
+  // Reference: in a stick the friction follows the wave loads, which change by well under 1% of
+  // mu_s N in a 0.01 s step (135 kN per metre of wave amplitude at 0.56 rad/s); only the step that
+  // stops a slide and the one after it jump (the stopping impulse, then the static demand), so
+  // they are left out. A friction point that jumped between the tubes with ODE's choice of which
+  // one carries the normal force showed as one-step spikes of 20% of mu_s N in the held friction.
+  // The normal force still jumps by a few per cent in about 150 steps of the run when that choice
+  // flips (printed, not checked: docs/engine.md, open items).
+  const engine::OdeThread ode_thread;
+  const scheduler::Campaign campaign =
+      campaign::load_campaign(std::string(CTVSIM_SOURCE_DIR) + "/campaigns/paper-hs175.json");
+  const engine::Model model = engine::build_model(scheduler::case_inputs(campaign, 0, 0));
+  const engine::ModelData& m = model.data();
+  engine::Simulation sim(model, engine::JobKey{campaign.seed, 0, 0, m.inputs.heading_deg, 1});
+  double max_friction_jump = 0.0, max_normal_jump = 0.0;
+  engine::FenderStep previous;
+  long stuck_pairs = 0, stuck_run = 0;
+  while (sim.steps_done() < m.n_steps) {
+    REQUIRE(sim.step());
+    const engine::FenderStep& step = sim.fender().last_step();
+    stuck_run = step.state == ContactPhase::stick ? stuck_run + 1 : 0;
+    if (stuck_run >= 3) {
+      const double limit_N = m.friction.mu_static * step.normal_N;
+      max_friction_jump = std::max(max_friction_jump, (step.friction_W_N - previous.friction_W_N).norm() / limit_N);
+      max_normal_jump = std::max(max_normal_jump, std::abs(step.normal_N - previous.normal_N) / step.normal_N);
+      ++stuck_pairs;
+    }
+    previous = step;
+  }
+  MESSAGE(stuck_pairs << " consecutive stuck steps: largest change of the held friction " << max_friction_jump
+                      << " of mu_s N, of the normal force " << max_normal_jump << " of N");
+  REQUIRE(stuck_pairs > 10000);
+  CHECK(max_friction_jump < 0.05);
+}

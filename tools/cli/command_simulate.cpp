@@ -1,8 +1,10 @@
 // `ctvsim simulate`: one run of a campaign's case: criteria as JSON on stdout, the analysed
-// window's time series to a CSV file (INTERFACE.md).
+// window's time series to a CSV file, its slip events to a figure (INTERFACE.md, docs/results.md).
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -14,6 +16,7 @@
 #include "engine/run.hpp"
 #include "tools/campaign/campaign_reader.hpp"
 #include "tools/cli/commands.hpp"
+#include "tools/report/slip_events_plot.hpp"
 
 namespace ctvsim::cli {
 
@@ -26,6 +29,8 @@ struct SimulateOptions {
   long long seed = 0;
   int sea_state = 0;
   std::string out;
+  std::string plot_dir;                                          // slip-events figure to this directory
+  std::optional<double> plot_from_s, plot_to_s;                  // its window (default: the analysed window)
 };
 
 // The criteria and identity of RESULT as JSON.
@@ -137,10 +142,34 @@ int simulate(const SimulateOptions& options) {
       throw;
     }
   }();
-  const bool keep_series = !options.out.empty();
-  const engine::RunResult result = engine::run(model, key, keep_series, campaign.output.time_series_dt_s);
-  if (keep_series && result.series) {
+  // The figure is drawn from every step (the criteria's own resolution), and so is the CSV beside it.
+  const bool plot = !options.plot_dir.empty();
+  const double window_from_s = campaign.simulation.ramp_s;
+  const double window_to_s = campaign.simulation.ramp_s + campaign.simulation.duration_s;
+  const double from_s = options.plot_from_s.value_or(window_from_s);
+  const double to_s = options.plot_to_s.value_or(window_to_s);
+  if (plot && !(std::isfinite(from_s) && std::isfinite(to_s) && from_s >= window_from_s && to_s <= window_to_s &&
+                from_s < to_s)) {
+    std::fprintf(stderr,
+                 "ctvsim simulate: --plot-from-s %g --plot-to-s %g; allowed: %g <= from < to <= %g s (the analysed "
+                 "window of %s); nothing was run\n",
+                 from_s, to_s, window_from_s, window_to_s, options.campaign.c_str());
+    return kExitBadInput;
+  }
+  const bool keep_series = !options.out.empty() || plot;
+  const engine::RunResult result =
+      engine::run(model, key, keep_series, plot ? campaign.simulation.dt_s : campaign.output.time_series_dt_s);
+  if (!options.out.empty() && result.series) {
     write_series_csv(*result.series, options.out);
+  }
+  if (plot && result.series) {
+    std::filesystem::create_directories(options.plot_dir);
+    const report::SlipEventPlotSpec spec{
+        fmt::format("heading {:g} deg, sea state {}, seed {} of {}", options.heading_deg, options.sea_state,
+                    options.seed, campaign.name),
+        campaign.criteria.slip_threshold_m, campaign.criteria.slip_min_stick_s,
+        campaign.landing.contact.mu_static, campaign.landing.contact.mu_dynamic, from_s, to_s};
+    report::write_slip_events_plot(*result.series, spec, options.plot_dir, "slip_events");
   }
   std::fputs(result_json(result).dump(2).c_str(), stdout);
   std::fputc('\n', stdout);
@@ -162,6 +191,9 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", options.seed, "Run seed")->required();
   cmd->add_option("--sea-state", options.sea_state, "Sea-state index (from 0)");
   cmd->add_option("--out", options.out, "Time-series CSV file");
+  cmd->add_option("--plot", options.plot_dir, "Directory for the run's slip-events figure (slip_events.png, .svg)");
+  cmd->add_option("--plot-from-s", options.plot_from_s, "Start of the figure's window, s (default: the analysed window's)");
+  cmd->add_option("--plot-to-s", options.plot_to_s, "End of the figure's window, s (default: the analysed window's)");
   cmd->callback([&exit_code] {
     try {
       exit_code = simulate(options);

@@ -14,10 +14,11 @@ add_library(ctvsim_report STATIC
   p_plot.cpp
   campaign_plots.cpp
   time_series_plot.cpp
+  slip_events_plot.cpp
   rao_plot.cpp
   operability.cpp
   html_page.cpp
   series_choice.cpp
   report_site.cpp
   store_source.cpp)
-target_link_libraries(ctvsim_report PUBLIC ctvsim_scheduler ctvsim_store Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt PkgConfig::CAIRO PkgConfig::FONTCONFIG)
+target_link_libraries(ctvsim_report PUBLIC ctvsim_scheduler ctvsim_store ctvsim_criteria Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt PkgConfig::CAIRO PkgConfig::FONTCONFIG)
