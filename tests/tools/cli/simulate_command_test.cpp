@@ -1,0 +1,83 @@
+// Tests of tools/cli/command_simulate.cpp through the built ctvsim executable: one run's criteria
+// with its Coulomb diagnostics, the slip-events figure, and a bad figure window refused before running.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// What one ctvsim invocation returned.
+struct SimulateOutcome {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs `ctvsim simulate ARGS` from the source tree, capturing stdout and stderr under DIR.
+SimulateOutcome simulate(const std::string& args, const fs::path& dir) {
+  const fs::path binary = fs::path(CTVSIM_BINARY_DIR) / "bin" / "ctvsim";
+  REQUIRE_MESSAGE(fs::exists(binary), "ctvsim is not built: " << binary);
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string command = "cd '" + std::string(CTVSIM_SOURCE_DIR) + "' && '" + binary.string() + "' simulate " +
+                              args + " > '" + out.string() + "' 2> '" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  REQUIRE(WIFEXITED(status));
+  const auto read = [](const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  return {WEXITSTATUS(status), read(out), read(err)};
+}
+
+// A fresh empty directory under the system temporary directory.
+fs::path make_temp_dir() {
+  std::string pattern = (fs::temp_directory_path() / "ctvsim-simulate-XXXXXX").string();
+  REQUIRE(mkdtemp(pattern.data()) != nullptr);
+  return pattern;
+}
+
+}  // namespace
+
+TEST_CASE("simulate: the paper CTV's run obeys Coulomb at every step and its slip events are drawn") {
+  const fs::path dir = make_temp_dir();
+  const SimulateOutcome outcome =
+      simulate("campaigns/paper-hs175.json --heading 0 --seed 1 --plot '" + (dir / "plot").string() +
+                   "' --plot-from-s 280 --plot-to-s 340",
+               dir);
+  INFO(outcome.err);
+  REQUIRE(outcome.exit_code == 0);
+  const nlohmann::json result = nlohmann::json::parse(outcome.out);
+  const nlohmann::json& c = result.at("criteria");
+  CHECK(c.at("coulomb_slide_breach").get<double>() < 0.01);
+  CHECK(c.at("coulomb_stick_breach").get<double>() < 0.01);
+  CHECK(c.at("slips_over_threshold").get<int>() > 0);
+  CHECK(fs::file_size(dir / "plot" / "slip_events.png") > 10000);
+  CHECK(fs::file_size(dir / "plot" / "slip_events.svg") > 10000);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: a figure window outside the analysed window exits 2, names the options, runs nothing") {
+  const fs::path dir = make_temp_dir();
+  for (const char* window : {"--plot-from-s 10 --plot-to-s 100", "--plot-from-s 300 --plot-to-s 200",
+                             "--plot-from-s 300 --plot-to-s 700"}) {
+    CAPTURE(window);
+    const SimulateOutcome outcome = simulate("campaigns/paper-hs175.json --heading 0 --seed 1 --plot '" +
+                                                 (dir / "plot").string() + "' " + window,
+                                             dir);
+    CHECK(outcome.exit_code == 2);
+    CHECK(outcome.err.find("--plot-from-s") != std::string::npos);
+    CHECK(outcome.err.find("nothing was run") != std::string::npos);
+    CHECK(outcome.out.empty());
+    CHECK_FALSE(fs::exists(dir / "plot"));
+  }
+  fs::remove_all(dir);
+}
