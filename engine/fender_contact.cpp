@@ -15,6 +15,8 @@ namespace {
 
 // A tangential speed below this has no direction, m/s.
 constexpr double kNoSpeed_m_s = 1e-9;
+// A friction force below this, N, is none (rounding of a zero bound).
+constexpr double kFrictionWithoutNormal_N = 1e-6;
 
 // Unit vertical in the plane normal to N (the slip direction along a vertical tube).
 Eigen::Vector3d vertical_tangent(const Eigen::Vector3d& n) {
@@ -73,7 +75,9 @@ void FenderContact::add_joints(OdeWorld& world, double limit_N, const Eigen::Vec
     world.add_contact(i, *geometry, surface);
     normal_sum += geometry->normal_W;
   }
-  world.add_friction(FrictionRows{friction_point_W_m_, normal_sum.normalized(), direction_W, limit_N,
+  const Eigen::Vector3d normal_W = normal_sum.norm() > 0.0 ? Eigen::Vector3d(normal_sum.normalized())
+                                                           : Eigen::Vector3d::UnitX();
+  world.add_friction(FrictionRows{friction_point_W_m_, normal_W, direction_W, limit_N,
                                   cross_row ? limit_N : 0.0});
 }
 
@@ -127,7 +131,7 @@ void FenderContact::step(OdeWorld& world) {
     }
   }
   friction_point_W_m_ = active_sum / active;
-  const Eigen::Vector3d n = n_sum.normalized();
+  const Eigen::Vector3d n = n_sum.norm() > 0.0 ? Eigen::Vector3d(n_sum.normalized()) : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d t_vertical = vertical_tangent(n);
   Eigen::Vector3d v_t = world.point_velocity_W(friction_point_W_m_);
   v_t -= v_t.dot(n) * n;
@@ -154,34 +158,54 @@ void FenderContact::step(OdeWorld& world) {
   const double estimate_N = previous_normal_N > 0.0 && normal_before_last_N_ > 0.0
                                 ? std::max(0.0, 2.0 * previous_normal_N - normal_before_last_N_)
                                 : previous_normal_N;
-  double mu = contact::friction_coefficient(phase, law_);
-  contact::FrictionLimitSearch search(mu, estimate_N);
   const BodyState start = world.body_state();
-  contact::FrictionSolve solve;
+  world.restore(start);  // every solve starts from the same bits (restoring renormalises the orientation)
   int solves = 0;
-  while (true) {
-    add_joints(world, search.limit_N(), direction, cross_row);
-    world.step(dt_s_);
-    ++solves;
-    read_solve(world);
-    solve = contact::FrictionSolve{search.limit_N(), last_.friction_N, last_.normal_N};
-    bool done = false;
-    if (cross_row && (contact::at_bound(solve) || !contact::consistent(solve, mu))) {
-      // Two rows reached their square's edge or the cone: the fender breaks away in the direction
-      // of the force that held it; solve the step again as a slide at mu_s N along that direction.
-      cross_row = false;
-      if (last_.friction_N > 0.0) {
-        direction = last_.friction_W_N / last_.friction_N;
+  // Solves the step from START with coefficient MU until its bound is mu N of the same solve (or
+  // kMaxFrictionSolves solves of this search ran out).
+  const auto solve_consistent = [&](double mu, double normal_estimate_N, const Eigen::Vector3d& along,
+                                    bool cross) {
+    contact::FrictionLimitSearch search(mu, normal_estimate_N);
+    contact::FrictionSolve solve;
+    for (int k = 0; k < contact::kMaxFrictionSolves; ++k) {
+      if (solves > 0) {
+        world.restore(start);
+        world.clear_contacts();
       }
-      search = contact::FrictionLimitSearch(mu, last_.normal_N);
-    } else {
-      done = search.record(solve);
+      add_joints(world, search.limit_N(), along, cross);
+      world.step(dt_s_);
+      ++solves;
+      read_solve(world);
+      solve = contact::FrictionSolve{search.limit_N(), last_.friction_N, last_.normal_N};
+      if (search.record(solve)) {
+        break;
+      }
     }
-    if (done || solves >= contact::kMaxFrictionSolves) {
-      break;
+    return solve;
+  };
+  // A stuck step with two rows whose friction reached its bound breaks away along the force that
+  // held it: solved again as one row there, at mu_s N.
+  const auto break_away_across = [&](contact::FrictionSolve solve) {
+    if (cross_row && contact::at_bound(solve) && last_.friction_N > 0.0) {
+      cross_row = false;
+      direction = last_.friction_W_N / last_.friction_N;
+      solve = solve_consistent(law_.mu_static, last_.normal_N, direction, false);
     }
-    world.restore(start);
-    world.clear_contacts();
+    return solve;
+  };
+
+  const double v_before_m_s = v_t.dot(direction);
+  double mu = contact::friction_coefficient(phase, law_);
+  contact::FrictionSolve solve = break_away_across(solve_consistent(mu, estimate_N, direction, cross_row));
+  if (phase == ContactPhase::slip && last_.normal_N > 0.0 && contact::at_bound(solve) &&
+      v_before_m_s * world.point_velocity_W(friction_point_W_m_).dot(direction) < 0.0) {
+    // The slide came to rest inside the step and kinetic friction pushed it back: Coulomb stops it
+    // there and holds it if mu_s N can, so the step is solved again as a stuck one.
+    phase = ContactPhase::stick;
+    mu = law_.mu_static;
+    direction = t_vertical;
+    cross_row = lateral_friction_;
+    solve = break_away_across(solve_consistent(mu, last_.normal_N, direction, cross_row));
   }
 
   const bool pressed = last_.normal_N > 0.0;
@@ -193,29 +217,35 @@ void FenderContact::step(OdeWorld& world) {
   if (last_.friction_N > 0.0) {
     slide_direction_W_ = last_.friction_W_N / last_.friction_N;
   }
-  record_diagnostics(phase == ContactPhase::slip && slid);
+  record_diagnostics(slid, phase == ContactPhase::slip);
   phase_ = contact::phase_after_step(pressed, slid);
 }
 
-void FenderContact::record_diagnostics(bool sliding) {
+void FenderContact::record_diagnostics(bool at_bound, bool slip_phase) {
   diagnostics_.solves += last_.solves;
   diagnostics_.max_solves = std::max(diagnostics_.max_solves, last_.solves);
+  const double limit_N = last_.mu * last_.normal_N;
   if (last_.state == ContactPhase::separated) {
+    // Friction without normal force breaks Coulomb whatever its size.
+    if (last_.friction_N > kFrictionWithoutNormal_N) {
+      diagnostics_.max_stick_breach = std::max(diagnostics_.max_stick_breach, 1.0);
+    }
     return;
   }
-  if (sliding) {
+  // Each step against its own coefficient: at the bound it must be mu N (a slide at mu_d, a
+  // breakaway at mu_s); held, at most mu N (mu_d for a slide that kinetic friction stopped).
+  double breach = 0.0;
+  if (limit_N > 0.0) {
+    breach = at_bound ? std::abs(last_.friction_N / limit_N - 1.0) : std::max(0.0, last_.friction_N / limit_N - 1.0);
+  } else if (last_.friction_N > kFrictionWithoutNormal_N) {
+    breach = 1.0;
+  }
+  if (at_bound && slip_phase) {
     ++diagnostics_.sliding_steps;
-    if (law_.mu_dynamic == 0.0) {
-      return;
-    }
-    const double breach = std::abs(last_.friction_N / (law_.mu_dynamic * last_.normal_N) - 1.0);
     diagnostics_.max_slide_breach = std::max(diagnostics_.max_slide_breach, breach);
   } else {
     ++diagnostics_.stuck_steps;
-    if (law_.mu_static > 0.0) {
-      const double breach = last_.friction_N / (law_.mu_static * last_.normal_N) - 1.0;
-      diagnostics_.max_stick_breach = std::max(diagnostics_.max_stick_breach, breach);
-    }
+    diagnostics_.max_stick_breach = std::max(diagnostics_.max_stick_breach, breach);
   }
 }
 

@@ -82,8 +82,9 @@ class FenderContact {
   void add_joints(OdeWorld& world, double limit_N, const Eigen::Vector3d& direction_W, bool cross_row) const;
   // Reads the tube forces and the friction of the solve just made.
   void read_solve(const OdeWorld& world);
-  // Updates the diagnostics with the accepted step.
-  void record_diagnostics(bool at_bound);
+  // Updates the diagnostics with the accepted step (AT_BOUND: its friction reached the bound;
+  // SLIP_PHASE: it was solved sliding).
+  void record_diagnostics(bool at_bound, bool slip_phase);
 
   contact::FrictionLaw law_;                                     // Coulomb coefficients and stick speed
   std::optional<contact::CompliantFender> compliant_;            // empty = rigid normal

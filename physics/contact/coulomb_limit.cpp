@@ -12,8 +12,8 @@ namespace {
 
 // Forces below this are zero for the Coulomb checks, N.
 constexpr double kZeroForce_N = 1e-9;
-// The secant is used only while it is well conditioned: 1 - mu dN/dL above this.
-constexpr double kMinSecantDenominator = 0.05;
+// The secant is used while 1 - mu dN/dL is above this (below, the root is at a huge bound or none).
+constexpr double kMinSecantDenominator = 1e-6;
 
 }  // namespace
 

@@ -121,6 +121,34 @@ TEST_CASE("Coulomb block on two redundant tubes: breaks away at mu_s times the t
   check_coulomb_block(2);
 }
 
+TEST_CASE("a slide that kinetic friction stops is held by static friction against a load between mu_d N and mu_s N") {
+  // Reference: Coulomb's law. The block slides up at 0.495 m/s against a 7 kN pull down, with
+  // mu_d N = 6 kN and mu_s N = 8 kN: it decelerates at (7 + 6) kN / 1000 kg = 13 m/s^2, stops after
+  // 38 ms and 9.42 mm, and stays there, held by 7 kN of static friction (a constant-bound row at
+  // mu_d N alone would push it back down through zero velocity and slide on).
+  const OdeThread ode_thread;
+  const ctvsim::contact::FrictionLaw law{0.8, 0.6, 0.01};
+  const double dt_s = 0.002, m_kg = 1000.0, N_N = 1e4, pull_N = -7e3, v0_m_s = 0.495;
+  OdeWorld world(block_on_tube(2));
+  const double z0_m = world.p_WG_W().z();
+  world.set_velocity({0.0, 0.0, v0_m_s}, Eigen::Vector3d::Zero());
+  FenderContact fender(law, std::nullopt, false, dt_s, world.tube_count());
+  for (int k = 0; k < 500; ++k) {
+    world.add_wrench_at_G(Eigen::Vector3d(N_N, 0.0, pull_N), Eigen::Vector3d::Zero());
+    fender.step(world);
+  }
+  const double decel_m_s2 = (law.mu_dynamic * N_N - pull_N) / m_kg;
+  const double stop_m = v0_m_s * v0_m_s / (2.0 * decel_m_s2);
+  // The semi-implicit step moves by dt v_(n+1), half a step's travel short of the continuous
+  // stopping distance: within one step's travel (1 mm).
+  CHECK(std::abs(world.p_WG_W().z() - z0_m - stop_m) < v0_m_s * dt_s);
+  CHECK(std::abs(world.v_WG_W().z()) < 1e-5);
+  CHECK(fender.phase() == ContactPhase::stick);
+  CHECK(fender.friction_vertical_N() == doctest::Approx(-pull_N).scale(0.0).epsilon(1e-6));
+  CHECK(fender.diagnostics().max_slide_breach < 1e-3);
+  CHECK(fender.diagnostics().max_stick_breach < 1e-3);
+}
+
 TEST_CASE("forced stick-slip: a block on a spring, pressed onto the tube and shaken along it, runs the steady cycle "
           "of the exact piecewise solution (Den Hartog 1931)") {
   // Reference: tests/support/forced_stick_slip (the exact solution phase by phase). The block is
