@@ -58,7 +58,7 @@ class FenderContact {
 
   // Stages 4-5: collides the fender with each tube, makes the step's joints and steps WORLD by dt,
   // solving the step again from the same start until its friction is Coulomb's (at most
-  // contact::kMaxFrictionSolves solves). The loads of the step must already be applied.
+  // contact::kMaxFrictionSolves solves per search). The loads of the step must already be applied.
   void step(OdeWorld& world);
 
   // What the fender did in the last step.

@@ -19,7 +19,8 @@ struct FrictionSolve {
 inline constexpr double kFrictionLimitTolerance = 2e-4;
 // A friction force this close to its bound (relative) is at the bound: the row slid.
 inline constexpr double kFrictionBoundTolerance = 1e-9;
-// Solves of one step at most; the last is kept whatever its residual (the run's diagnostics show it).
+// Solves of one search at most (a step makes one, or two or three when it breaks away across the
+// tube or comes to rest); the last is kept whatever its residual (the run's diagnostics show it).
 inline constexpr int kMaxFrictionSolves = 8;
 
 // True when the friction row was at its bound (it could not hold the contact, so it slid); a zero
