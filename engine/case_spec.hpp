@@ -30,7 +30,8 @@ struct HydroDatabaseSpec {
   std::filesystem::path prefix;                                  // radiation + excitation (with the pile's interaction)
   std::filesystem::path drift_prefix;                            // mean drift (vessel alone); empty = no drift
   int body_index = 1;                                            // the vessel's body number in the files (1-based)
-  bool ogilvie_infinite_frequency = false;                       // A_inf by Ogilvie's relation when the files lack PER = 0
+  bool ogilvie_infinite_frequency = true;                        // A_inf fitted by Ogilvie's relation (the files may
+                                                                 // lack PER = 0); false: the file's PER = 0 rows
   bool port_starboard_symmetric = true;                          // headings outside the files' list by the mirror
                                                                  // image (a hull symmetric about its centre plane)
 };

@@ -15,7 +15,10 @@
 #include "engine/static_equilibrium.hpp"
 #include "physics/hydro/drift.hpp"
 #include "physics/hydro/excitation.hpp"
+#include "physics/hydro/dof.hpp"
 #include "physics/hydro/radiation_data.hpp"
+#include "physics/hydro/radiation_fit.hpp"
+#include "physics/hydro/reference_point.hpp"
 #include "physics/hydro/restoring.hpp"
 #include "physics/hydro/retardation.hpp"
 #include "physics/hydro/rigid_body_mass.hpp"
@@ -29,12 +32,17 @@ Model::Model(std::shared_ptr<const ModelData> data) : data_(std::move(data)) {}
 const CaseInputs& Model::inputs() const { return data_->inputs; }
 const StaticEquilibrium& Model::equilibrium() const { return data_->equilibrium; }
 const AddedMassSplit& Model::added_mass_split() const { return data_->split; }
+const RadiationFidelity& Model::radiation_fidelity() const { return data_->radiation_fidelity; }
 long Model::steps_per_run() const { return data_->n_steps; }
 
 namespace {
 
 // Largest decay ratio of a free diagonal retardation function that build_model accepts.
 constexpr double kMaxRetardationDecayRatio = 0.05;
+
+// Largest mismatch of the radiation model's A(w) or B(w) against the database, over the sea state's
+// band, on a free-DOF pair about G, as a fraction of the pair's scale, that build_model accepts.
+constexpr double kMaxRadiationMismatch = 0.05;
 
 // Throws std::invalid_argument("model: WHAT").
 [[noreturn]] void bad_input(const std::string& what) { throw std::invalid_argument("model: " + what); }
@@ -177,6 +185,45 @@ void build_wave_transfers(const CaseInputs& inputs, const hydro::BodyHydro& body
   }
 }
 
+// Names mode pair (I, J) at frequency W, e.g. "roll-sway at 2.15 rad/s".
+std::string pair_at(int i, int j, double w) {
+  return std::string(hydro::dof_name(i)) + "-" + hydro::dof_name(j) + " at " + std::to_string(w) + " rad/s";
+}
+
+// The radiation model against the database over the sea state's band, about G on the free DOFs:
+// recorded in M, refused above kMaxRadiationMismatch.
+void check_radiation(const hydro::RadiationData& radiation, const RadiationModel& model, ModelData& m) {
+  RadiationFidelity& f = m.radiation_fidelity;
+  f.lo_rad_s = m.discretisation.omega_rad_s.minCoeff();
+  f.hi_rad_s = m.discretisation.omega_rad_s.maxCoeff();
+  f.added_mass_inf_fitted = m.inputs.vessel.hydro.ogilvie_infinite_frequency;
+  if (model.added_mass_inf_fit.file_minus_fit) f.added_mass_inf_file_minus_fit = *model.added_mass_inf_fit.file_minus_fit;
+  const hydro::RadiationMismatch e = hydro::radiation_mismatch(radiation, model.transfer(), m.A_inf_O, f.lo_rad_s,
+                                                               f.hi_rad_s, hydro::motion_transform_to_O(m.p_OG_B_m));
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      if (!m.free[static_cast<std::size_t>(i)] || !m.free[static_cast<std::size_t>(j)]) continue;
+      if (e.added_mass(i, j) > f.added_mass) {
+        f.added_mass = e.added_mass(i, j);
+        f.added_mass_pair = pair_at(i, j, e.added_mass_at_rad_s(i, j));
+      }
+      if (e.damping(i, j) > f.damping) {
+        f.damping = e.damping(i, j);
+        f.damping_pair = pair_at(i, j, e.damping_at_rad_s(i, j));
+      }
+    }
+  }
+  const auto refuse = [&](const char* what, double value, const std::string& pair) {
+    bad_input(std::string("the radiation model's ") + what + " differs from the database " +
+              m.inputs.vessel.hydro.prefix.string() + " by " + std::to_string(100.0 * value) + "% of its scale (" + pair +
+              ", band " + std::to_string(f.lo_rad_s) + " .. " + std::to_string(f.hi_rad_s) +
+              " rad/s, about G); allowed: <= " + std::to_string(100.0 * kMaxRadiationMismatch) +
+              "% (check the database's frequency coverage, simulation.memory_s and vessel.hydro.infinite_frequency)");
+  };
+  if (f.added_mass > kMaxRadiationMismatch) refuse("added mass A(w)", f.added_mass, f.added_mass_pair);
+  if (f.damping > kMaxRadiationMismatch) refuse("damping B(w)", f.damping, f.damping_pair);
+}
+
 }  // namespace
 
 bool is_calm(const SeaStateSpec& sea_state) {
@@ -237,21 +284,20 @@ Model build_model(const CaseInputs& inputs, RadiationCache* radiation_cache) {
     k_options.memory_s = sim.memory_s;
     r.K = hydro::retardation_functions(radiation, k_options);
     if (radiation_key.state_space) {
-      r.state_space = hydro::discretise(hydro::fit_state_space(r.K, hydro::StateSpaceFitOptions{}), sim.dt_s);
+      r.state_space_fit = hydro::fit_state_space(r.K, hydro::StateSpaceFitOptions{});
+      r.state_space = hydro::discretise(*r.state_space_fit, sim.dt_s);
     } else {
       r.convolution = hydro::make_convolution(r.K);
     }
+    r.added_mass_inf_fit = hydro::fit_added_mass_inf(radiation, r.transfer(), r.K.memory_s);
     return r;
   };
   const std::shared_ptr<const RadiationModel> radiation_model =
       radiation_cache != nullptr ? radiation_cache->get(radiation_key, make_radiation)
                                  : std::make_shared<const RadiationModel>(make_radiation());
   const hydro::RetardationFunctions& K = radiation_model->K;
-  if (body.added_mass_inf) {
-    m.A_inf_O = *body.added_mass_inf;
-  } else {
-    m.A_inf_O = hydro::ogilvie_added_mass_inf(radiation, K).added_mass_inf;
-  }
+  m.A_inf_O = vessel.hydro.ogilvie_infinite_frequency ? Matrix6d(radiation_model->added_mass_inf_fit.added_mass_inf)
+                                                       : Matrix6d(*body.added_mass_inf);
   for (int i = 0; i < 6; ++i) {
     if (m.free[static_cast<std::size_t>(i)] && K.decay_ratio(i, i) > kMaxRetardationDecayRatio) {
       bad_input(std::string("the retardation function of ") + hydro::dof_name(i) + " has not decayed within memory_s = " +
@@ -315,6 +361,7 @@ Model build_model(const CaseInputs& inputs, RadiationCache* radiation_cache) {
   m.calm = is_calm(inputs.sea_state);
   if (!m.calm) {
     build_wave_transfers(inputs, body, m);
+    check_radiation(radiation, *radiation_model, m);
   }
   return Model(std::move(data));
 }

@@ -5,6 +5,8 @@
 
 #include <array>
 #include <memory>
+#include <optional>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -48,6 +50,20 @@ struct AddedMassSplit {
   double spectral_radius = 0.0;                                  // of the lag iteration on the free DOFs (< 1 stable)
 };
 
+// How the radiation model of the runs reproduces the database's A(w) and B(w) over the band of the
+// sea state's wave components, on the free-DOF pairs about G (physics/hydro/radiation_fit.hpp).
+struct RadiationFidelity {
+  double lo_rad_s = 0.0;                                         // band checked (0 .. 0 in calm water: none)
+  double hi_rad_s = 0.0;
+  double added_mass = 0.0;                                       // largest |A_rec - A| / pair scale
+  std::string added_mass_pair;                                   // where: "roll-roll at 2.1 rad/s"
+  double damping = 0.0;                                          // largest |B_rec - B| / pair scale
+  std::string damping_pair;                                      // where
+  bool added_mass_inf_fitted = true;                             // A_inf fitted (true) or the file's (false)
+  std::optional<Eigen::Matrix<double, 6, 6>> added_mass_inf_file_minus_fit;  // the file's A_inf less the
+                                                                 // fitted one, about O: kg, kg m, kg m^2
+};
+
 struct ModelData;  // engine/model_data.hpp: the engine's internal view
 
 // One case, ready to run. Cheap to copy (shares its immutable data).
@@ -60,6 +76,8 @@ class Model {
   [[nodiscard]] const StaticEquilibrium& equilibrium() const;
   // The added-mass treatment and its stability margin.
   [[nodiscard]] const AddedMassSplit& added_mass_split() const;
+  // How its radiation model reproduces the database.
+  [[nodiscard]] const RadiationFidelity& radiation_fidelity() const;
   // Time steps of one run (ramp + duration) / dt.
   [[nodiscard]] long steps_per_run() const;
   // The engine's internal data.

@@ -37,6 +37,7 @@ struct ModelData {
   Eigen::Vector3d p_OG_B_m = Eigen::Vector3d::Zero();            // centre of gravity from O
   std::array<bool, 6> free{};                                    // free DOFs
   AddedMassSplit split;                                          // ODE share of M + A_inf and the lagged remainder
+  RadiationFidelity radiation_fidelity;                          // the radiation model against the database
 
   // Radiation memory: exactly one of the two, as SimulationSpec::radiation says.
   std::optional<hydro::RadiationStateSpace> state_space;       // fitted pole-residue model, discretised for dt

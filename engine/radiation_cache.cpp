@@ -3,6 +3,13 @@
 
 namespace ctvsim::engine {
 
+hydro::RadiationTransfer RadiationModel::transfer() const {
+  if (state_space_fit) {
+    return [this](double omega_rad_s) { return hydro::fitted_transfer(*state_space_fit, omega_rad_s); };
+  }
+  return hydro::retardation_transfer(K);
+}
+
 std::shared_ptr<const RadiationModel> RadiationCache::get(const RadiationKey& key,
                                                           const std::function<RadiationModel()>& make) {
   std::promise<std::shared_ptr<const RadiationModel>> promise;

@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "physics/hydro/radiation_convolution.hpp"
+#include "physics/hydro/radiation_fit.hpp"
 #include "physics/hydro/radiation_state_space.hpp"
 #include "physics/hydro/retardation.hpp"
 
@@ -35,11 +36,16 @@ struct RadiationKey {
   }
 };
 
-// The retardation functions and the time-domain radiation model made from them.
+// The retardation functions, the time-domain radiation model made from them and its consistent A_inf.
 struct RadiationModel {
   hydro::RetardationFunctions K;                                 // K_ij(t) on the time step's grid
+  std::optional<hydro::StateSpaceFit> state_space_fit;           // continuous fit (with state_space)
   std::optional<hydro::RadiationStateSpace> state_space;         // fitted and discretised for dt
   std::optional<hydro::RadiationConvolution> convolution;        // sampled kernels
+  hydro::AddedMassInfFit added_mass_inf_fit;                     // A_inf making the model's A(w) the database's
+
+  // H(w) of the model the engine runs: the fitted state space, or K (the object must outlive it).
+  [[nodiscard]] hydro::RadiationTransfer transfer() const;
 };
 
 // Radiation models by key, each made once; safe to use from the threads that build models.

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/hydro/reference_point.hpp"
+
 namespace ctvsim::engine {
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
@@ -23,8 +25,7 @@ Eigen::Vector3d euler_from_rotation(const Eigen::Matrix3d& R) {
 }
 
 Matrix6d shift_matrix_O_to_G(const Matrix6d& M_O, const Eigen::Vector3d& p_OG_m) {
-  Matrix6d T = Matrix6d::Identity();
-  T.topRightCorner<3, 3>() = -skew(-p_OG_m);
+  const Matrix6d T = hydro::motion_transform_to_O(p_OG_m);
   return T.transpose() * M_O * T;
 }
 

@@ -19,8 +19,7 @@ Eigen::Matrix3d rotation_from_euler(double roll_rad, double pitch_rad, double ya
 // (roll, pitch, yaw) of R_WB in the same convention, rad (pitch in [-pi/2, pi/2]).
 Eigen::Vector3d euler_from_rotation(const Eigen::Matrix3d& R_WB);
 
-// A 6 x 6 matrix about O re-expressed about G (same axes): T^T M_O T, with the accelerations of
-// O and G related by a_O = a_G + alpha x p_GO, T = [[I, -S(p_GO)], [0, I]] and p_GO = -p_OG.
+// A 6 x 6 matrix about O re-expressed about G (same axes): T^T M_O T, T = hydro::motion_transform_to_O(p_OG).
 Matrix6d shift_matrix_O_to_G(const Matrix6d& M_O, const Eigen::Vector3d& p_OG_m);
 
 // A wrench (force, moment about O) re-expressed as (force, moment about G): M_G = M_O + p_GO x F.

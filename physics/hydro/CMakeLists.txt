@@ -8,6 +8,7 @@ add_library(ctvsim_hydro STATIC
   radiation_data.cpp
   linear_fourier.cpp
   retardation.cpp
+  radiation_fit.cpp
   radiation_convolution.cpp
   radiation_state_space.cpp
   interpolation.cpp
@@ -16,6 +17,7 @@ add_library(ctvsim_hydro STATIC
   restoring.cpp
   damping.cpp
   rigid_body_mass.cpp
+  reference_point.cpp
   rao.cpp
   natural_frequency.cpp)
 target_link_libraries(ctvsim_hydro PUBLIC Eigen3::Eigen)

@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 
 #include "physics/hydro/interpolation.hpp"
+#include "physics/hydro/reference_point.hpp"
 
 namespace ctvsim::hydro {
 
@@ -18,14 +19,17 @@ std::vector<Vector6cd> response_amplitude_operators(const BodyHydro& body, const
   }
   if (dofs.empty()) throw std::invalid_argument("RAO: no free DOF");
   const auto nf = static_cast<Eigen::Index>(dofs.size());
+  const Eigen::Matrix<std::complex<double>, 6, 6> t = motion_transform_to_O(system.lock_point_m).cast<std::complex<double>>();
   std::vector<Vector6cd> out;
   out.reserve(body.omega_rad_s.size());
   for (std::size_t k = 0; k < body.omega_rad_s.size(); ++k) {
     const double w = body.omega_rad_s[k];
-    const Vector6cd f = excitation_coefficient(body, w, beta_rad, options);
-    const Eigen::Matrix<std::complex<double>, 6, 6> z =
+    const Vector6cd f_O = excitation_coefficient(body, w, beta_rad, options);
+    const Eigen::Matrix<std::complex<double>, 6, 6> z_O =
         (system.restoring - w * w * (system.mass + body.added_mass[k])).cast<std::complex<double>>() +
         std::complex<double>(0.0, w) * (body.damping[k] + system.extra_linear_damping).cast<std::complex<double>>();
+    const Eigen::Matrix<std::complex<double>, 6, 6> z = t.transpose() * z_O * t;
+    const Vector6cd f = t.transpose() * f_O;
     Eigen::MatrixXcd zr(nf, nf);
     Eigen::VectorXcd fr(nf);
     for (Eigen::Index a = 0; a < nf; ++a) {
@@ -37,9 +41,9 @@ std::vector<Vector6cd> response_amplitude_operators(const BodyHydro& body, const
       throw std::runtime_error("RAO: singular system at " + std::to_string(w) + " rad/s (free DOF without restoring or inertia?)");
     }
     const Eigen::VectorXcd xr = lu.solve(fr);
-    Vector6cd x = Vector6cd::Zero();
-    for (Eigen::Index a = 0; a < nf; ++a) x(dofs[static_cast<std::size_t>(a)]) = xr(a);
-    out.push_back(x);
+    Vector6cd q = Vector6cd::Zero();
+    for (Eigen::Index a = 0; a < nf; ++a) q(dofs[static_cast<std::size_t>(a)]) = xr(a);
+    out.push_back(t * q);
   }
   return out;
 }

@@ -149,29 +149,4 @@ Eigen::MatrixXd added_mass_from_retardation(const RetardationFunctions& k, const
   return a_inf - transform(k, omega_rad_s, [](auto x, double s, auto w) { sine_weights(x, s, w); }) / omega_rad_s;
 }
 
-OgilvieEstimate ogilvie_added_mass_inf(const RadiationData& data, const RetardationFunctions& k) {
-  const int n = k.n_modes;
-  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(n, n);
-  Eigen::MatrixXd lo = Eigen::MatrixXd::Constant(n, n, std::numeric_limits<double>::infinity());
-  Eigen::MatrixXd hi = -lo;
-  OgilvieEstimate e;
-  for (std::size_t f = 0; f < data.omega_rad_s.size(); ++f) {
-    const double w = data.omega_rad_s[f];
-    if (w * k.memory_s < 2.0 * std::numbers::pi) continue;
-    const Eigen::MatrixXd est =
-        data.added_mass[f] + transform(k, w, [](auto x, double s, auto wt) { sine_weights(x, s, wt); }) / w;
-    sum += est;
-    lo = lo.cwiseMin(est);
-    hi = hi.cwiseMax(est);
-    ++e.n_frequencies;
-  }
-  if (e.n_frequencies == 0) {
-    throw std::invalid_argument("Ogilvie: no database frequency has w T >= 2 pi for memory T = " +
-                                std::to_string(k.memory_s) + " s");
-  }
-  e.added_mass_inf = sum / e.n_frequencies;
-  e.spread = hi - lo;
-  return e;
-}
-
 }  // namespace ctvsim::hydro

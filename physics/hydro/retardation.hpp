@@ -67,15 +67,4 @@ Eigen::MatrixXd damping_from_retardation(const RetardationFunctions& k, double o
 Eigen::MatrixXd added_mass_from_retardation(const RetardationFunctions& k, const Eigen::MatrixXd& a_inf,
                                             double omega_rad_s);
 
-// A_inf from Ogilvie's relation at every database frequency with w T >= 2 pi, averaged.
-struct OgilvieEstimate {
-  Eigen::MatrixXd added_mass_inf;  // (N x N) mean over the frequencies used, kg, kg m, kg m^2
-  Eigen::MatrixXd spread;          // (N x N) max - min over the frequencies used, same units
-  int n_frequencies = 0;           // frequencies used
-};
-
-// Ogilvie's estimate of A_inf: A(w) + (1/w) integral_0^T K(t) sin(w t) dt, over DATA's frequencies.
-// @throws std::invalid_argument when no database frequency satisfies w T >= 2 pi.
-OgilvieEstimate ogilvie_added_mass_inf(const RadiationData& data, const RetardationFunctions& k);
-
 }  // namespace ctvsim::hydro

@@ -50,7 +50,7 @@ void check_decay(const std::array<bool, 6>& free, const Vector6d& dxi, Radiation
   const ModelData& m = model.data();
   const ctvsim::hydro::HydroDatabase db = ctvsim::hydro::read_wamit(testing::sphere_prefix(), {});
   const auto body = ctvsim::hydro::select_body(db, 0);
-  const auto omega_n = ctvsim::hydro::natural_frequencies(body, m.M_rb_O, m.C_O, m.free);
+  const auto omega_n = ctvsim::hydro::natural_frequencies(body, m.M_rb_O, m.C_O, m.free, m.p_OG_B_m);
   Simulation sim(model, JobKey{});
   sim.displace(dxi);
   std::vector<double> t;

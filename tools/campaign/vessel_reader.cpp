@@ -41,7 +41,7 @@ engine::HydroDatabaseSpec read_hydro(ObjectReader& vessel) {
     reader.put("drift_database", nullptr);
   }
   hydro.body_index = static_cast<int>(reader.integer("body", 1, 1, kMaxBodies).value_or(1));
-  hydro.ogilvie_infinite_frequency = reader.choice("infinite_frequency", "file", {"file", "ogilvie"}) == "ogilvie";
+  hydro.ogilvie_infinite_frequency = reader.choice("infinite_frequency", "ogilvie", {"ogilvie", "file"}) == "ogilvie";
   hydro.port_starboard_symmetric = reader.boolean("port_starboard_symmetric", hydro.port_starboard_symmetric);
   reader.finish();
   vessel.put("hydro", std::move(reader.resolved()));

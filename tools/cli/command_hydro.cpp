@@ -15,6 +15,7 @@
 
 #include "physics/hydro/database.hpp"
 #include "physics/hydro/natural_frequency.hpp"
+#include "physics/hydro/radiation_fit.hpp"
 #include "physics/hydro/radiation_state_space.hpp"
 #include "physics/hydro/rao.hpp"
 #include "physics/hydro/restoring.hpp"
@@ -45,6 +46,7 @@ struct HydroArgs {
   double memory_s = 30.0;
   double mass_kg = 0.0;
   std::vector<double> cog_m;
+  std::string lock_at = "cog";                                   // rao: the point whose DOFs --free-dofs frees
   std::vector<double> gyration_m;
   std::vector<int> free_dofs;
   std::vector<double> headings_deg;
@@ -84,13 +86,14 @@ json depth_json(double depth_m) {
   return depth_m;
 }
 
-// Ogilvie's A_inf of BODY with the memory of ARGS.
-hydro::OgilvieEstimate ogilvie(const hydro::BodyHydro& body, const HydroArgs& args) {
+// The least-squares A_inf of BODY by Ogilvie's relation with the memory of ARGS.
+hydro::AddedMassInfFit ogilvie(const hydro::BodyHydro& body, const HydroArgs& args) {
   const hydro::RadiationData data = hydro::radiation_data(body);
   hydro::RetardationOptions ro;
   ro.dt_s = 0.02;
   ro.memory_s = std::max(args.memory_s, 60.0);
-  return hydro::ogilvie_added_mass_inf(data, hydro::retardation_functions(data, ro));
+  const hydro::RetardationFunctions k = hydro::retardation_functions(data, ro);
+  return hydro::fit_added_mass_inf(data, hydro::retardation_transfer(k), k.memory_s);
 }
 
 // Prints the summary of the database: JSON with 6 x 6 arrays, or a table.
@@ -308,6 +311,8 @@ void run_rao(const HydroArgs& args) {
                                            Eigen::Vector3d(args.gyration_m[0], args.gyration_m[1], args.gyration_m[2]));
   hydro::RestoringOverrides ov{args.k33, args.k44, args.k55, args.k35};
   sys.restoring = hydro::restoring_matrix(body.restoring, ov);
+  sys.lock_point_m = args.lock_at == "cog" ? Eigen::Vector3d(args.cog_m[0], args.cog_m[1], args.cog_m[2])
+                                           : Eigen::Vector3d::Zero();
   sys.free = {false, false, false, false, false, false};
   for (int d : args.free_dofs) {
     if (d < 1 || d > 6) throw std::invalid_argument("--free-dofs: DOF " + std::to_string(d) + " outside 1..6");
@@ -344,13 +349,14 @@ void run_rao(const HydroArgs& args) {
       throw std::invalid_argument(fmt::format("--heading {:g}: {}", heading, e.what()));
     }
   }
-  const auto wn = hydro::natural_frequencies(body, sys.mass, sys.restoring, sys.free);
+  const auto wn = hydro::natural_frequencies(body, sys.mass, sys.restoring, sys.free, sys.lock_point_m);
   const bool several = raos.size() > 1;
   if (args.format == "json") {
     // One heading: its RAOs at the top level; several: one object per heading in "headings".
     json j;
     j["source"] = db.source;
     j["body"] = args.body;
+    j["lock_point_m"] = vector_json(sys.lock_point_m);
     if (!several) {
       j["heading_deg"] = raos.front().heading_deg;
       j["beta_deg"] = raos.front().beta_rad * 180.0 / kPi;
@@ -476,6 +482,10 @@ void add_hydro_command(CLI::App& app, int& exit_code) {
   rao->add_option("--cog-m", rao_args.cog_m, "Centre of gravity x,y,z in the body frame, m")->required()->delimiter(',')->expected(3);
   rao->add_option("--gyration-m", rao_args.gyration_m, "Radii of gyration rxx,ryy,rzz about G, m")->required()->delimiter(',')->expected(3);
   rao->add_option("--free-dofs", rao_args.free_dofs, "Free DOFs, 1..6 (e.g. 1,3,4,5)")->required()->delimiter(',');
+  rao->add_option("--lock-at", rao_args.lock_at,
+                  "Point whose DOFs --free-dofs frees and the others lock: cog (G, as the engine; default) or origin "
+                  "(the database reference O); the RAOs are O's motion")
+      ->check(CLI::IsMember({"cog", "origin"}));
   rao->add_option("--heading", rao_args.headings_deg,
                   "Wave heading, deg, coming from, 0 = head seas; repeat or comma-separate for several (default: the database's first)")
       ->delimiter(',');

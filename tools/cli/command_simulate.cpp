@@ -22,6 +22,18 @@ namespace ctvsim::cli {
 
 namespace {
 
+// How the case's radiation model reproduces its database, as JSON (docs/engine.md, "Radiation").
+nlohmann::ordered_json radiation_json(const engine::RadiationFidelity& f) {
+  nlohmann::ordered_json j;
+  j["band_rad_s"] = {f.lo_rad_s, f.hi_rad_s};
+  j["added_mass_mismatch"] = f.added_mass;
+  j["added_mass_mismatch_at"] = f.added_mass_pair;
+  j["damping_mismatch"] = f.damping;
+  j["damping_mismatch_at"] = f.damping_pair;
+  j["added_mass_inf"] = f.added_mass_inf_fitted ? "fitted" : "file";
+  return j;
+}
+
 // What the command line asked for.
 struct SimulateOptions {
   std::string campaign;
@@ -171,7 +183,9 @@ int simulate(const SimulateOptions& options) {
         campaign.landing.contact.mu_static, campaign.landing.contact.mu_dynamic, from_s, to_s};
     report::write_slip_events_plot(*result.series, spec, options.plot_dir, "slip_events");
   }
-  std::fputs(result_json(result).dump(2).c_str(), stdout);
+  nlohmann::ordered_json out = result_json(result);
+  out["radiation"] = radiation_json(model.radiation_fidelity());
+  std::fputs(out.dump(2).c_str(), stdout);
   std::fputc('\n', stdout);
   if (result.status == engine::RunStatus::failed) {
     std::fprintf(stderr, "ctvsim simulate: the run failed at t = %.3f s: %s\n", result.failure_time_s,

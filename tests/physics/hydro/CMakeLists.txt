@@ -3,6 +3,7 @@ ctvsim_add_doctest(test_hydro
   SOURCES
     wamit_reader_test.cpp
     retardation_test.cpp
+    radiation_fit_test.cpp
     radiation_state_space_test.cpp
     linear_fourier_test.cpp
     excitation_test.cpp

@@ -1,5 +1,5 @@
 // Retardation functions: exact transforms of piecewise-linear damping (analytic reference), the
-// inverse transforms rebuilding B(w) and A(w) of the validation runs, and Ogilvie's A_inf.
+// inverse transforms rebuilding B(w) and A(w) of the validation runs.
 #include "physics/hydro/retardation.hpp"
 
 #include <doctest/doctest.h>
@@ -114,26 +114,6 @@ TEST_CASE("B(w) and A(w) rebuilt from K within 2% (sphere, ellipsoid; B also for
   const auto [eb, ea] = rebuild_errors(read_wamit(test::validation_prefix("RM3", "rm3")), opt);
   MESSAGE("RM3: worst B error " << eb << " of max|B| (A error " << ea << " of max|A - A_inf|, not checked)");
   CHECK(eb <= 0.02);
-}
-
-TEST_CASE("Ogilvie's A_inf agrees with the file's PER = 0 rows (sphere)") {
-  if (!test::have_validation_data()) {
-    MESSAGE("validation data absent (../shared/validation): skipped");
-    return;
-  }
-  const HydroDatabase db = read_wamit(test::validation_prefix("Sphere", "sphere"));
-  const RadiationData data = radiation_data(db);
-  RetardationOptions opt;
-  opt.dt_s = 0.02;
-  opt.memory_s = 60.0;
-  const RetardationFunctions k = retardation_functions(data, opt);
-  const OgilvieEstimate e = ogilvie_added_mass_inf(data, k);
-  CHECK(e.n_frequencies > 100);
-  for (int i : {0, 2, 4}) {
-    MESSAGE("A_inf(" << i + 1 << "," << i + 1 << "): file " << (*db.added_mass_inf)(i, i) << ", Ogilvie "
-                     << e.added_mass_inf(i, i) << ", spread " << e.spread(i, i));
-    CHECK(e.added_mass_inf(i, i) == doctest::Approx((*db.added_mass_inf)(i, i)).epsilon(0.02));
-  }
 }
 
 }  // namespace
