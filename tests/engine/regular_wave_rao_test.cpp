@@ -73,6 +73,7 @@ TEST_CASE("regular waves on the WAMIT sphere: heave and pitch RAO within 2% and 
       system.restoring = m.C_O;
       system.extra_linear_damping(4, 4) = pitch_damping_N_m_s;
       system.free = free;
+      system.lock_point_m = m.p_OG_B_m;
       const auto raos = ctvsim::hydro::response_amplitude_operators(
           body, system, ctvsim::waves::propagation_angle_rad(in.heading_deg));
 

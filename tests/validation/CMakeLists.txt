@@ -11,3 +11,8 @@ ctvsim_add_doctest(test_validation_contact
 ctvsim_add_doctest(test_validation_time_step
   SOURCES paper_time_step_test.cpp ../engine/ode_process.cpp
   LIBS ctvsim_campaign ctvsim_scheduler ctvsim_engine NO_SANITIZE TIMEOUT 600)
+# The paper's CTV floating free in beam seas against a frequency-domain solution of its database,
+# 40 runs (about 20 s in Release): Release only.
+ctvsim_add_doctest(test_validation_free_floating
+  SOURCES paper_free_floating_test.cpp ../engine/ode_process.cpp
+  LIBS ctvsim_campaign ctvsim_scheduler ctvsim_engine NO_SANITIZE TIMEOUT 600)
