@@ -203,6 +203,9 @@ void check_radiation(const hydro::RadiationData& radiation, const RadiationModel
   for (int i = 0; i < 6; ++i) {
     for (int j = 0; j < 6; ++j) {
       if (!m.free[static_cast<std::size_t>(i)] || !m.free[static_cast<std::size_t>(j)]) continue;
+      if (j >= i) {
+        f.pairs.push_back({i, j, e.added_mass(i, j), e.added_mass_at_rad_s(i, j), e.damping(i, j), e.damping_at_rad_s(i, j)});
+      }
       if (e.added_mass(i, j) > f.added_mass) {
         f.added_mass = e.added_mass(i, j);
         f.added_mass_pair = pair_at(i, j, e.added_mass_at_rad_s(i, j));

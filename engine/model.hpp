@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -50,6 +51,13 @@ struct AddedMassSplit {
   double spectral_radius = 0.0;                                  // of the lag iteration on the free DOFs (< 1 stable)
 };
 
+// The largest mismatch of one pair of DOFs about G (fractions of the pair's scale) and where.
+struct RadiationPairMismatch {
+  int i = 0, j = 0;                                              // DOFs, 0-based (surge .. yaw)
+  double added_mass = 0.0, added_mass_at_rad_s = 0.0;            // |A_rec - A| / scale and its frequency
+  double damping = 0.0, damping_at_rad_s = 0.0;                  // |B_rec - B| / scale and its frequency
+};
+
 // How the radiation model of the runs reproduces the database's A(w) and B(w) over the band of the
 // sea state's wave components, on the free-DOF pairs about G (physics/hydro/radiation_fit.hpp).
 struct RadiationFidelity {
@@ -59,6 +67,7 @@ struct RadiationFidelity {
   std::string added_mass_pair;                                   // where: "roll-roll at 2.1 rad/s"
   double damping = 0.0;                                          // largest |B_rec - B| / pair scale
   std::string damping_pair;                                      // where
+  std::vector<RadiationPairMismatch> pairs;                      // every free-DOF pair (i <= j)
   bool added_mass_inf_fitted = true;                             // A_inf fitted (true) or the file's (false)
   std::optional<Eigen::Matrix<double, 6, 6>> added_mass_inf_file_minus_fit;  // the file's A_inf less the
                                                                  // fitted one, about O: kg, kg m, kg m^2

@@ -85,31 +85,35 @@ AddedMassInfFit fit_added_mass_inf(const RadiationData& data, const RadiationTra
 
 RadiationMismatch radiation_mismatch(const RadiationData& data, const RadiationTransfer& h, const Eigen::MatrixXd& a_inf,
                                      double lo_rad_s, double hi_rad_s, const Eigen::MatrixXd& frame) {
-  std::vector<std::size_t> band;
-  for (std::size_t f = 0; f < data.omega_rad_s.size(); ++f) {
-    if (data.omega_rad_s[f] >= lo_rad_s && data.omega_rad_s[f] <= hi_rad_s) band.push_back(f);
+  // The database frequencies in the band and the two that enclose it.
+  const std::vector<double>& om = data.omega_rad_s;
+  if (om.empty() || !(lo_rad_s <= hi_rad_s) || hi_rad_s < om.front() || lo_rad_s > om.back()) {
+    throw std::invalid_argument("radiation mismatch: the band " + std::to_string(lo_rad_s) + " .. " +
+                                std::to_string(hi_rad_s) + " rad/s is outside the database's frequencies");
   }
-  if (band.empty()) {
-    throw std::invalid_argument("radiation mismatch: no database frequency in " + std::to_string(lo_rad_s) + " .. " +
-                                std::to_string(hi_rad_s) + " rad/s");
-  }
+  std::size_t first = 0, last = om.size() - 1;
+  while (first + 1 < om.size() && om[first + 1] <= lo_rad_s) ++first;
+  while (last > 0 && om[last - 1] >= hi_rad_s) --last;
+  std::vector<std::size_t> band, all;
+  for (std::size_t f = first; f <= last; ++f) band.push_back(f);
+  for (std::size_t f = 0; f < om.size(); ++f) all.push_back(f);
   const auto n = static_cast<Eigen::Index>(data.n_modes());
   const Eigen::MatrixXd t = frame.size() == 0 ? Eigen::MatrixXd::Identity(n, n) : frame;
   const auto in_frame = [&t](const Eigen::MatrixXd& x) -> Eigen::MatrixXd { return t.transpose() * x * t; };
-  std::vector<Eigen::MatrixXd> a(data.omega_rad_s.size()), b(data.omega_rad_s.size());
-  for (std::size_t f : band) {
+  std::vector<Eigen::MatrixXd> a(om.size()), b(om.size());
+  for (std::size_t f : all) {
     a[f] = in_frame(data.added_mass[f]);
     b[f] = in_frame(data.damping[f]);
   }
-  const Eigen::MatrixXd a_scale = pair_scales(a, band);
-  const Eigen::MatrixXd b_scale = pair_scales(b, band);
+  const Eigen::MatrixXd a_scale = pair_scales(a, all);
+  const Eigen::MatrixXd b_scale = pair_scales(b, all);
   RadiationMismatch out;
   out.lo_rad_s = lo_rad_s;
   out.hi_rad_s = hi_rad_s;
   out.n_frequencies = static_cast<int>(band.size());
   out.added_mass = out.damping = out.added_mass_at_rad_s = out.damping_at_rad_s = Eigen::MatrixXd::Zero(n, n);
   for (std::size_t f : band) {
-    const double w = data.omega_rad_s[f];
+    const double w = om[f];
     const Eigen::MatrixXcd hw = h(w);
     const Eigen::MatrixXd a_error = (in_frame(a_inf + hw.imag() / w) - a[f]).cwiseAbs();
     const Eigen::MatrixXd b_error = (in_frame(hw.real()) - b[f]).cwiseAbs();

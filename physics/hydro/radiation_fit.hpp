@@ -15,8 +15,10 @@
 // minimiser is the weighted mean of Ogilvie's pointwise estimate A(w_f) - Im H(w_f) / w_f.
 //
 // The check: over a band [lo, hi] (the frequencies a sea state uses), the largest
-// |A_rec - A| and |B_rec - B| at the database frequencies in the band, each relative to its pair's
-// scale sqrt(max|X_ii| max|X_jj|) (max over the band; X = A or B), optionally in another frame:
+// |A_rec - A| and |B_rec - B| at the database frequencies in the band and the two enclosing it,
+// each relative to its pair's scale sqrt(max|X_ii| max|X_jj|) (max over all the database's
+// frequencies, so that a narrow band is judged against the mode's size; X = A or B), optionally
+// in another frame:
 // X' = T^T X T for a velocity transform v = T v' (e.g. modes about G instead of the database's O).
 #pragma once
 
@@ -54,16 +56,17 @@ AddedMassInfFit fit_added_mass_inf(const RadiationData& data, const RadiationTra
 struct RadiationMismatch {
   double lo_rad_s = 0.0;                  // band checked
   double hi_rad_s = 0.0;
-  int n_frequencies = 0;                  // database frequencies inside the band
+  int n_frequencies = 0;                  // database frequencies checked
   Eigen::MatrixXd added_mass;             // (N x N) max |A_rec - A| / scale (0 where the scale is 0)
   Eigen::MatrixXd damping;                // (N x N) max |B_rec - B| / scale
   Eigen::MatrixXd added_mass_at_rad_s;    // (N x N) frequency of that maximum
   Eigen::MatrixXd damping_at_rad_s;       // (N x N) frequency of that maximum
 };
 
-// The mismatch of the model H with A_INF against DATA at its frequencies in [LO_RAD_S, HI_RAD_S],
-// in the frame of the velocity transform FRAME (N x N; empty: the database's own).
-// @throws std::invalid_argument when no database frequency lies in the band.
+// The mismatch of the model H with A_INF against DATA at its frequencies in [LO_RAD_S, HI_RAD_S]
+// (and the two enclosing it), in the frame of the velocity transform FRAME (N x N; empty: the
+// database's own).
+// @throws std::invalid_argument when the band lies outside the database's frequencies.
 RadiationMismatch radiation_mismatch(const RadiationData& data, const RadiationTransfer& h, const Eigen::MatrixXd& a_inf,
                                      double lo_rad_s, double hi_rad_s, const Eigen::MatrixXd& frame = {});
 

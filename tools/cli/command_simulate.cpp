@@ -14,6 +14,7 @@
 #include "engine/model.hpp"
 #include "engine/ode_runtime.hpp"
 #include "engine/run.hpp"
+#include "physics/hydro/dof.hpp"
 #include "tools/campaign/campaign_reader.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/report/slip_events_plot.hpp"
@@ -31,6 +32,15 @@ nlohmann::ordered_json radiation_json(const engine::RadiationFidelity& f) {
   j["damping_mismatch"] = f.damping;
   j["damping_mismatch_at"] = f.damping_pair;
   j["added_mass_inf"] = f.added_mass_inf_fitted ? "fitted" : "file";
+  nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
+  for (const engine::RadiationPairMismatch& p : f.pairs) {
+    pairs.push_back({{"pair", std::string(hydro::dof_name(p.i)) + "-" + hydro::dof_name(p.j)},
+                     {"added_mass", p.added_mass},
+                     {"added_mass_at_rad_s", p.added_mass_at_rad_s},
+                     {"damping", p.damping},
+                     {"damping_at_rad_s", p.damping_at_rad_s}});
+  }
+  j["pairs"] = pairs;
   return j;
 }
 

@@ -43,6 +43,8 @@ TEST_CASE("the fitted A_inf of a single-mode model is the trapezoid-weighted mea
   // Below w T = 2 pi nothing is fitted.
   CHECK_THROWS_AS(fit_added_mass_inf(d, h, 1.0), std::invalid_argument);
   CHECK_THROWS_AS(radiation_mismatch(d, h, fit.added_mass_inf, 5.0, 6.0), std::invalid_argument);
+  // A band between two frequencies is checked at both.
+  CHECK(radiation_mismatch(d, h, fit.added_mass_inf, 2.5, 2.6).n_frequencies == 2);
 }
 
 TEST_CASE("the fitted A_inf agrees with the file's PER = 0 rows (sphere, WAMIT)") {
