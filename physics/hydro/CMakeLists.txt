@@ -18,4 +18,5 @@ add_library(ctvsim_hydro STATIC
   rigid_body_mass.cpp
   rao.cpp
   natural_frequency.cpp)
-target_link_libraries(ctvsim_hydro PUBLIC Eigen3::Eigen)
+# ctvsim_waves: the dispersion relation and the incident phase that excitation.cpp refers X to the body with.
+target_link_libraries(ctvsim_hydro PUBLIC Eigen3::Eigen ctvsim_waves)

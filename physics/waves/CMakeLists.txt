@@ -3,6 +3,7 @@ add_library(ctvsim_waves STATIC
   band.cpp
   discretisation.cpp
   dispersion.cpp
+  elevation_phase.cpp
   heading.cpp
   phases.cpp
   realisation.cpp
