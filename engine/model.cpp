@@ -20,6 +20,7 @@
 #include "physics/hydro/retardation.hpp"
 #include "physics/hydro/rigid_body_mass.hpp"
 #include "physics/hydro/wamit_reader.hpp"
+#include "physics/waves/elevation_phase.hpp"
 #include "physics/waves/heading.hpp"
 #include "physics/waves/sea_state.hpp"
 
@@ -100,13 +101,12 @@ waves::SeaState wave_sea_state(const CaseInputs& in) {
   return s;
 }
 
-// Exp(-i k (x cos b + y sin b)): moves a transfer coefficient's phase reference to the point (x, y) of W.
+// waves::elevation_phase on the sea's components: moves a transfer's phase reference to the point (x, y) of W.
 Eigen::MatrixXcd phase_shift(const waves::WaveDiscretisation& d, double x_W_m, double y_W_m) {
   Eigen::MatrixXcd shift(d.omega_rad_s.size(), d.beta_rad.size());
   for (Eigen::Index i = 0; i < shift.rows(); ++i) {
     for (Eigen::Index j = 0; j < shift.cols(); ++j) {
-      const double kx = d.k_rad_m[i] * (x_W_m * std::cos(d.beta_rad[j]) + y_W_m * std::sin(d.beta_rad[j]));
-      shift(i, j) = std::polar(1.0, -kx);
+      shift(i, j) = waves::elevation_phase(d.k_rad_m[i], d.beta_rad[j], x_W_m, y_W_m);
     }
   }
   return shift;

@@ -1,7 +1,9 @@
 // Mean second-order wave drift force: F_drift = sum_c a_c^2 D(w_c, beta_c) over the wave components
 // (Newman's diagonal approximation: the bidirectional terms of spread seas are left out).
-// D is the .9 (pressure integration) or .8 (momentum conservation) table, interpolated like the
-// excitation (linear in frequency, periodic in heading with the optional mirror, interpolation.hpp).
+// D is the .9 (pressure integration) or .8 (momentum conservation) table: real (a mean force has no
+// phase) and, for one body, the same wherever the body sits in the database, so it is interpolated as
+// it stands (linear in frequency, periodic in heading with the optional mirror, interpolation.hpp),
+// without the excitation's incident-phase referral.
 #pragma once
 
 #include <span>

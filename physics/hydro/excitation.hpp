@@ -4,8 +4,19 @@
 // heading beta is F(t) = Re{a X(w, beta) exp(+i w t)}, the phase of X relative to the incident
 // elevation at the database origin (x = y = 0 of the body frame the database refers to). The wave
 // module synthesises F_exc(t) = sum a_c Re{X_c exp(i (w_c t + phi_c))} with its component phases.
-// Interpolation: Re and Im linear in frequency (no extrapolation: a component outside the database
-// range is an error), then in heading by interpolation.hpp (periodic, optional port/starboard mirror).
+// Interpolation, about the body's reference point r = (x_r, y_r) (the origin of its body frame in the
+// database, BodyGeometry::position_m; r = 0 without the .out geometry): the incident phase at r is
+// taken out of the database's X, the rest interpolated, and the phase put back at the component,
+//   X_r(w, beta) = X(w, beta) exp(+i k(w) (x_r cos beta + y_r sin beta))   (X per unit elevation at r),
+//   X(w, beta)   = I[X_r](w, beta) exp(-i k(w) (x_r cos beta + y_r sin beta)),
+// k(w) of w^2 = g k tanh(k h) at the database's depth and g (waves/dispersion.hpp, the phase factor
+// waves/elevation_phase.hpp). I: Re and Im linear in frequency (no extrapolation: a component outside
+// the database range is an error), then linear in heading by interpolation.hpp (periodic, optional
+// port/starboard mirror); the mirror acts on X_r, i.e. about the body's own xz plane (for several
+// bodies the whole arrangement must be symmetric about it). X_r turns with the hull's length only,
+// not with its distance from the origin: for the paper CTV 14.2 m from it, k x_r cos beta turns by up
+// to 1.6 rad between neighbouring 15 deg headings near 2 rad/s, and interpolating X itself loses up
+// to 51% of beam-sea |X4| at 82.5 deg there; X_r loses 8.4% (tests/validation/excitation_interpolation_test.cpp).
 #pragma once
 
 #include <complex>
@@ -23,7 +34,8 @@ struct ExcitationOptions {
 };
 
 // X(w, beta) of BODY for one component, 6 modes, N/m and N m/m.
-// @throws std::out_of_range outside the frequency range or the usable headings; std::invalid_argument without excitation.
+// @throws std::out_of_range outside the frequency range or the usable headings; std::invalid_argument without
+// excitation, or with the body's position but no water depth.
 Vector6cd excitation_coefficient(const BodyHydro& body, double omega_rad_s, double beta_rad,
                                  const ExcitationOptions& options = {});
 

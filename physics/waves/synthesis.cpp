@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "physics/waves/elevation_phase.hpp"
+
 namespace ctvsim::waves {
 
 namespace {
@@ -33,9 +35,8 @@ bool same_grid(const RecordGrid& a, const RecordGrid& b) {
 Eigen::MatrixXcd elevation_transfer(const WaveComponents& components, double x_W_m, double y_W_m) {
   Eigen::MatrixXcd transfer(components.n_frequencies(), components.n_directions());
   for (Eigen::Index j = 0; j < components.n_directions(); ++j) {
-    const double along_m = x_W_m * std::cos(components.beta_rad(j)) + y_W_m * std::sin(components.beta_rad(j));
     for (Eigen::Index i = 0; i < components.n_frequencies(); ++i) {
-      transfer(i, j) = std::polar(1.0, -components.k_rad_m(i) * along_m);
+      transfer(i, j) = elevation_phase(components.k_rad_m(i), components.beta_rad(j), x_W_m, y_W_m);
     }
   }
   return transfer;
