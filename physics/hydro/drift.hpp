@@ -2,8 +2,8 @@
 // (Newman's diagonal approximation: the bidirectional terms of spread seas are left out).
 // D is the .9 (pressure integration) or .8 (momentum conservation) table: real (a mean force has no
 // phase) and, for one body, the same wherever the body sits in the database, so it is interpolated as
-// it stands (linear in frequency, periodic in heading with the optional mirror, interpolation.hpp),
-// without the excitation's incident-phase referral.
+// it stands (linear in frequency, linear and periodic in heading with the optional mirror,
+// interpolation.hpp), without the excitation's incident-phase referral.
 #pragma once
 
 #include <span>

@@ -39,12 +39,20 @@ Vector6cd referred_to_body(const BodyHydro& body, int iw, int ib) {
 Vector6cd excitation_coefficient(const BodyHydro& body, double omega_rad_s, double beta_rad,
                                  const ExcitationOptions& options) {
   if (body.excitation.empty()) throw std::invalid_argument(body.source + ": the database has no excitation (.3 or .2)");
-  const FrequencyStencil f = frequency_stencil(body.omega_rad_s, omega_rad_s);
-  const HeadingStencil h = heading_stencil(body.beta_rad, beta_rad, options.port_starboard_symmetric);
-  const auto at = [&](int iw, int ib) { return referred_to_body(body, iw, ib); };
-  Vector6cd x = (1.0 - f.w1) * ((1.0 - h.w1) * at(f.i0, h.i0) + h.w1 * at(f.i0, h.i1)) +
-                f.w1 * ((1.0 - h.w1) * at(f.i1, h.i0) + h.w1 * at(f.i1, h.i1));
-  if (h.mirrored) {
+  const CubicStencil f = cubic_frequency_stencil(body.omega_rad_s, omega_rad_s);
+  const CubicStencil h = cubic_heading_stencil(body.beta_rad, beta_rad, options.port_starboard_symmetric);
+  Vector6cd x = Vector6cd::Zero();
+  for (std::size_t q = 0; q < static_cast<std::size_t>(h.n); ++q) {
+    Vector6cd at_heading = Vector6cd::Zero();
+    for (std::size_t p = 0; p < static_cast<std::size_t>(f.n); ++p) {
+      at_heading += f.w[p] * referred_to_body(body, f.i[p], h.i[q]);
+    }
+    if (h.mirrored[q]) {
+      for (int d = 0; d < kDofCount; ++d) at_heading(d) *= mirror_sign(d);
+    }
+    x += h.w[q] * at_heading;
+  }
+  if (h.mirrored_heading) {
     for (int d = 0; d < kDofCount; ++d) x(d) *= mirror_sign(d);
   }
   return x * reference_point_phase(body, omega_rad_s, beta_rad);

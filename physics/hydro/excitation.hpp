@@ -10,13 +10,18 @@
 //   X_r(w, beta) = X(w, beta) exp(+i k(w) (x_r cos beta + y_r sin beta))   (X per unit elevation at r),
 //   X(w, beta)   = I[X_r](w, beta) exp(-i k(w) (x_r cos beta + y_r sin beta)),
 // k(w) of w^2 = g k tanh(k h) at the database's depth and g (waves/dispersion.hpp, the phase factor
-// waves/elevation_phase.hpp). I: Re and Im linear in frequency (no extrapolation: a component outside
-// the database range is an error), then linear in heading by interpolation.hpp (periodic, optional
-// port/starboard mirror); the mirror acts on X_r, i.e. about the body's own xz plane (for several
-// bodies the whole arrangement must be symmetric about it). X_r turns with the hull's length only,
-// not with its distance from the origin: for the paper CTV 14.2 m from it, k x_r cos beta turns by up
-// to 1.6 rad between neighbouring 15 deg headings near 2 rad/s, and interpolating X itself loses up
-// to 51% of beam-sea |X4| at 82.5 deg there; X_r loses 8.4% (tests/validation/excitation_interpolation_test.cpp).
+// waves/elevation_phase.hpp). I: Re and Im cubic in frequency, then cubic in heading, by the cubic
+// stencils of interpolation.hpp (4-point Lagrange where the grid steps around the interval agree
+// within a factor 2, linear at the grid's ends and beside its gaps; periodic, optional port/starboard
+// mirror; no extrapolation: a component outside the database range is an error). The mirror acts on
+// X_r, i.e. about the body's own xz plane (for several bodies the whole arrangement must be symmetric
+// about it). X_r turns with the hull's length only, not with its distance from the origin: for the
+// paper CTV 14.2 m from it, k x_r cos beta turns by up to 1.6 rad between neighbouring 15 deg
+// headings near 2 rad/s. Against the panel solver between the committed grid points
+// (tests/validation/excitation_interpolation_test.cpp) at 0.55-1.55 rad/s the loaded DOFs stay
+// within 1% in |X| and 1 deg in phase; interpolating X linearly loses up to 15% there (sway, roll,
+// heave at 82.5 and 97.5 deg, 1.55 rad/s) and 51% of beam-sea |X4| at 2.25 rad/s, where I[X_r] keeps
+// it within 2.4%.
 #pragma once
 
 #include <complex>

@@ -1,6 +1,7 @@
 #include "physics/hydro/interpolation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -47,7 +48,102 @@ std::optional<HeadingStencil> direct(const std::vector<double>& h, const std::ve
   return std::nullopt;
 }
 
+// The 4-point Lagrange weights at X of the abscissae A (ascending), written into W.
+void lagrange_weights(const std::array<double, 4>& a, double x, std::array<double, 4>& w) {
+  for (std::size_t p = 0; p < 4; ++p) {
+    double l = 1.0;
+    for (std::size_t q = 0; q < 4; ++q) {
+      if (q != p) l *= (x - a[q]) / (a[p] - a[q]);
+    }
+    w[p] = l;
+  }
+}
+
+// True when the outer steps LEFT and RIGHT and the inner step INNER lie within a factor 2 of each other.
+bool similar_steps(double left, double inner, double right) {
+  const double lo = std::min({left, inner, right});
+  const double hi = std::max({left, inner, right});
+  return lo > 0.0 && hi <= 2.0 * lo * (1.0 + 1e-9);
+}
+
+// A heading point of the served frame: its angle (rad, unwrapped), database index and mirror flag.
+struct HeadingPoint {
+  double angle = 0.0;
+  int index = 0;
+  bool mirrored = false;
+};
+
+// The nearest point of CANDIDATES strictly below (DIRECTION -1) or above (+1) ANGLE around the
+// circle, its angle unwrapped next to ANGLE.
+HeadingPoint neighbour(const std::vector<HeadingPoint>& candidates, double angle, int direction) {
+  HeadingPoint best;
+  double best_distance = kTwoPi + 1.0;
+  for (const HeadingPoint& c : candidates) {
+    const double distance = wrap(direction * (c.angle - angle));
+    if (distance <= kSameHeadingRad || kTwoPi - distance <= kSameHeadingRad) continue;
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = HeadingPoint{angle + direction * distance, c.index, c.mirrored};
+    }
+  }
+  return best;
+}
+
+// The linear stencil as a CubicStencil.
+CubicStencil linear_as_cubic(int i0, int i1, double w1) {
+  CubicStencil c;
+  if (i0 == i1 || w1 == 0.0) {
+    c.n = 1;
+    c.i[0] = i0;
+    c.w[0] = 1.0;
+    return c;
+  }
+  c.n = 2;
+  c.i = {i0, i1, 0, 0};
+  c.w = {1.0 - w1, w1, 0.0, 0.0};
+  return c;
+}
+
 }  // namespace
+
+CubicStencil cubic_frequency_stencil(std::span<const double> omega, double omega_rad_s) {
+  const FrequencyStencil f = frequency_stencil(omega, omega_rad_s);
+  CubicStencil c = linear_as_cubic(f.i0, f.i1, f.w1);
+  if (c.n == 1 || f.i0 < 1 || f.i1 + 1 >= static_cast<int>(omega.size())) return c;
+  const std::array<double, 4> a{omega[static_cast<std::size_t>(f.i0 - 1)], omega[static_cast<std::size_t>(f.i0)],
+                                omega[static_cast<std::size_t>(f.i1)], omega[static_cast<std::size_t>(f.i1 + 1)]};
+  if (!similar_steps(a[1] - a[0], a[2] - a[1], a[3] - a[2])) return c;
+  c.n = 4;
+  c.i = {f.i0 - 1, f.i0, f.i1, f.i1 + 1};
+  lagrange_weights(a, a[1] + f.w1 * (a[2] - a[1]), c.w);
+  return c;
+}
+
+CubicStencil cubic_heading_stencil(std::span<const double> beta, double beta_rad, bool port_starboard_symmetric) {
+  const HeadingStencil h = heading_stencil(beta, beta_rad, port_starboard_symmetric);
+  CubicStencil c = linear_as_cubic(h.i0, h.i1, h.w1);
+  c.mirrored_heading = h.mirrored;
+  if (c.n == 1) return c;
+  // The served frame: the heading itself, or its mirror; the database headings and, for a symmetric
+  // hull, their mirror images around it.
+  std::vector<HeadingPoint> candidates;
+  for (std::size_t k = 0; k < beta.size(); ++k) {
+    candidates.push_back(HeadingPoint{wrap(beta[k]), static_cast<int>(k), false});
+    if (port_starboard_symmetric) candidates.push_back(HeadingPoint{wrap(-beta[k]), static_cast<int>(k), true});
+  }
+  const double a0 = wrap(beta[static_cast<std::size_t>(h.i0)]);
+  double a1 = wrap(beta[static_cast<std::size_t>(h.i1)]);
+  if (a1 <= a0) a1 += kTwoPi;
+  const HeadingPoint left = neighbour(candidates, a0, -1);
+  const HeadingPoint right = neighbour(candidates, a1, +1);
+  const std::array<double, 4> a{left.angle, a0, a1, right.angle};
+  if (!similar_steps(a[1] - a[0], a[2] - a[1], a[3] - a[2])) return c;
+  c.n = 4;
+  c.i = {left.index, h.i0, h.i1, right.index};
+  c.mirrored = {left.mirrored, false, false, right.mirrored};
+  lagrange_weights(a, a0 + h.w1 * (a1 - a0), c.w);
+  return c;
+}
 
 FrequencyStencil frequency_stencil(std::span<const double> omega, double omega_rad_s) {
   if (omega.empty()) throw std::out_of_range("frequency interpolation: empty frequency grid");

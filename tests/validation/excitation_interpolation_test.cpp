@@ -3,15 +3,16 @@
 // panel problem built from the committed run file (campaigns/hydro/ctv25_pile.json) by the reader of
 // `ctvsim bem`, the database read from the run file's output prefix with the WAMIT reader.
 //
-// Measure: |X_interpolated - X_direct| over the DOF's scale, its largest |X| over the committed
-// headings at that frequency (directly computed), for all six DOFs at the grid headings 90 and
-// 180 deg (interpolated in frequency only) and at 37.5, 82.5, 97.5 and 172.5 deg. Frequencies avoid
-// the gap resonances (2.6-2.8 and 3.3-3.8 rad/s), where X changes over less than a grid step.
-// Measured on the committed files (docs/paper-case/hydro.md, "Interpolation"): at most 1.6% (0.55
-// rad/s), 2.1% (0.75), 2.7% (1.05), 2.6% (1.25), 4.8% (1.55), 20% (1.95), 26% (2.05, 2.25); the
-// tolerances are these rounded up. Linear interpolation in heading alone loses 1 - cos(7.5 deg) =
-// 0.86% of a cos or sin heading dependence halfway between 15 deg headings; near 2 rad/s the hull's
-// length (k L / 2 = 5.4 rad at 2.05 rad/s) and the water between the demi-hulls vary X faster than the grid.
+// Rule: at 0.55-1.55 rad/s, the DOFs that carry each heading's load (surge, heave, pitch at 172.5 and
+// 180 deg; sway, heave, roll at 82.5, 90 and 97.5 deg; at 37.5 deg every DOF whose |X| is at least 20%
+// of its scale) within 1% in |X| and 1 deg in phase, and every DOF within 2% of its scale in
+// |X_interpolated - X_direct|; the scale of a DOF is its largest |X| over the committed headings at
+// that frequency (directly computed). At 1.95-2.25 rad/s the grid does not resolve X to that: the
+// hull's length (k L / 2 = 5.4 rad at 2.05 rad/s), the heave-pitch resonance of the water between
+// the demi-hulls (1.7-2.0 rad/s) and the pile's scattered wave vary X within a grid step; there
+// every DOF within 20% of its scale (measured: at most 17%, docs/paper-case/hydro.md,
+// "Interpolation"). The headings 90 and 180 deg are grid headings (interpolated in frequency only).
+// Frequencies avoid the gap resonances (2.6-2.8 and 3.3-3.8 rad/s), left out of the grid.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -72,12 +73,16 @@ TEST_CASE("paper CTV + pile: excitation interpolated between the committed grid 
   }
 
   std::string table = "omega  beta   dof  |X|/scale  d|X| %   dphase deg  |dX|/scale %\n";
-  // (frequency rad/s, tolerance on |X_interpolated - X_direct| / scale)
-  const std::vector<std::pair<double, double>> cases{{0.55, 0.02}, {0.75, 0.025}, {1.05, 0.03}, {1.25, 0.03},
-                                                     {1.55, 0.055}, {1.95, 0.22}, {2.05, 0.29}, {2.25, 0.29}};
-  for (const auto& [omega, tolerance] : cases) {
+  // The DOFs (0-based) that carry the load at a heading of the test, deg; none: those above 20% of their scale.
+  const auto carrying = [](double beta_deg) -> std::vector<int> {
+    if (beta_deg > 170.0) return {0, 2, 4};
+    if (beta_deg > 80.0 && beta_deg < 100.0) return {1, 2, 3};
+    return {};
+  };
+  for (const double omega : {0.55, 0.75, 1.05, 1.25, 1.55, 1.95, 2.05, 2.25}) {
     CAPTURE(omega);
     REQUIRE(between_grid_points(db.omega_rad_s, omega));
+    const bool resolved = omega < 1.6;
     const ctvsim::bem::FrequencyResult direct = solver.solve(omega, headings_rad);
     for (int dof = 0; dof < 6; ++dof) {
       CAPTURE(dof);
@@ -90,10 +95,21 @@ TEST_CASE("paper CTV + pile: excitation interpolated between the committed grid 
             ctvsim::hydro::excitation_coefficient(ctv, omega, beta_deg * kPi / 180.0, options)(dof);
         const double modulus_error = std::abs(x_interp) / std::abs(x_direct) - 1.0;
         const double phase_error_deg = std::arg(x_interp / x_direct) * 180.0 / kPi;
+        const double scaled_error = std::abs(x_interp - x_direct) / scale;
         table += fmt::format("{:5.2f} {:6.1f} {:4d} {:9.3f} {:8.3f} {:10.3f} {:12.3f}\n", omega, beta_deg, dof + 1,
-                             std::abs(x_direct) / scale, 100.0 * modulus_error, phase_error_deg,
-                             100.0 * std::abs(x_interp - x_direct) / scale);
-        CHECK(std::abs(x_interp - x_direct) <= tolerance * scale);
+                             std::abs(x_direct) / scale, 100.0 * modulus_error, phase_error_deg, 100.0 * scaled_error);
+        if (!resolved) {
+          CHECK(scaled_error <= 0.2);
+          continue;
+        }
+        CHECK(scaled_error <= 0.02);
+        const std::vector<int> named = carrying(beta_deg);
+        const bool carries = named.empty() ? std::abs(x_direct) >= 0.2 * scale
+                                           : std::find(named.begin(), named.end(), dof) != named.end();
+        if (carries) {
+          CHECK(std::abs(modulus_error) <= 0.01);
+          CHECK(std::abs(phase_error_deg) <= 1.0);
+        }
       }
     }
   }

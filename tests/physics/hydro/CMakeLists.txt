@@ -6,6 +6,7 @@ ctvsim_add_doctest(test_hydro
     radiation_state_space_test.cpp
     linear_fourier_test.cpp
     excitation_test.cpp
+    interpolation_test.cpp
     drift_test.cpp
     restoring_test.cpp
     damping_test.cpp

@@ -1,4 +1,4 @@
-// Excitation interpolation: exact at database points, linear between them, periodic in heading,
+// Excitation interpolation: exact at database points and for data linear in frequency, periodic in heading,
 // mirrored for symmetric hulls (analytic tables); a body away from the database origin keeps |X| of
 // a pure incident-wave phase between grid points and mirrors about its own xz plane; the long-wave
 // hydrostatic limit of the hemisphere (X3 -> rho g A_wp as w -> 0, the Froude-Krylov limit).
@@ -43,7 +43,7 @@ BodyHydro table_body(const std::vector<double>& beta_deg) {
   return b;
 }
 
-TEST_CASE("excitation: exact at the grid, linear in frequency, periodic in heading") {
+TEST_CASE("excitation: exact at the grid and for data linear in frequency, periodic in heading") {
   std::vector<double> full;
   for (int d = 0; d < 360; d += 30) full.push_back(d);
   const BodyHydro b = table_body(full);
@@ -52,11 +52,12 @@ TEST_CASE("excitation: exact at the grid, linear in frequency, periodic in headi
   // Linear data in w: the midpoint is exact.
   const Vector6cd mid = excitation_coefficient(b, 0.75, 0.0);
   for (int d = 0; d < 6; ++d) CHECK(std::abs(mid(d) - table_value(d, 0.75, 0.0)) < 1e-12);
-  // Across the wrap: 345 deg is halfway between 330 and 360 = 0 deg; -15 deg and 705 deg are the same heading.
+  // Across the wrap: 345 deg from 300, 330, 360 and 390 deg (cubic in heading, interpolation.hpp) within
+  // 1e-3 of the smooth table (the linear average misses it by 3e-3 to 1e-2); -15 and 705 deg are the same heading.
   const Vector6cd wrap = excitation_coefficient(b, 1.0, 345.0 * kPi / 180.0);
   for (int d = 0; d < 6; ++d) {
-    const auto expect = 0.5 * (table_value(d, 1.0, 330.0 * kPi / 180.0) + table_value(d, 1.0, 0.0));
-    CHECK(std::abs(wrap(d) - expect) < 1e-12);
+    const std::complex<double> exact = table_value(d, 1.0, 345.0 * kPi / 180.0);
+    CHECK(std::abs(wrap(d) - exact) < 1e-3 * std::abs(exact));
   }
   CHECK((excitation_coefficient(b, 1.0, -15.0 * kPi / 180.0) - wrap).norm() < 1e-12);
   CHECK((excitation_coefficient(b, 1.0, 705.0 * kPi / 180.0) - wrap).norm() < 1e-12);
