@@ -39,8 +39,8 @@ struct HeadingStencil {
 // @throws std::out_of_range when the rule above gives no value.
 HeadingStencil heading_stencil(std::span<const double> beta, double beta_rad, bool port_starboard_symmetric);
 
-// value = sum_p w[p] m_p v[i[p]] over the n points, m_p negating sway, roll and yaw when mirrored[p]
-// (and the whole sum negated so when the heading itself is served by its mirror, HeadingStencil).
+// value = M sum_p w[p] m_p v[i[p]] over the n points, m_p negating sway, roll and yaw when
+// mirrored[p], M negating them when the heading is served by its mirror (as HeadingStencil).
 // Cubic rule: the 4-point Lagrange polynomial through the two points of the linear stencil and their
 // outer neighbours when the three steps lie within a factor 2 of each other; the linear stencil
 // otherwise (at a grid point, in the first and last interval, beside a gap left out of the grid).
