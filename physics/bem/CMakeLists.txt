@@ -4,6 +4,7 @@ add_library(ctvsim_bem STATIC
   bem_solver.cpp
   body_generators.cpp
   catamaran_mesh.cpp
+  damping_lid.cpp
   gdf_format.cpp
   green_bessel.cpp
   green_dispersion.cpp

@@ -3,11 +3,13 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 
+#include "physics/bem/damping_lid.hpp"
 #include "physics/bem/hydrostatics.hpp"
 #include "physics/bem/irregular_frequency_lid.hpp"
 #include "physics/bem/panel_mesh.hpp"
@@ -23,6 +25,7 @@ struct BemBody {
   bool fixed = false;                                  // true: takes part in the flow, has no modes
   MassProperties mass;                                 // for hydrostatics and motions (cog from the origin)
   Eigen::Vector3d radii_of_gyration_m = Eigen::Vector3d::Zero();  // about the cog, world axes (m)
+  std::optional<DampingLidSpec> damping_lid;           // a damping lid in the body's gap (unset: none)
 };
 
 // Water and numerical settings.

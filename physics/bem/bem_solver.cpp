@@ -35,20 +35,31 @@ Eigen::MatrixXcd integrate_on_modes(const PanelModel& model, const Eigen::Matrix
          (area.cast<std::complex<double>>().asDiagonal() * values);
 }
 
-// Body potentials from the extended Green identity for the right-hand sides rhs (all rows x columns:
+// Potentials from the extended Green identity for the right-hand sides rhs (all rows x columns:
 // -int G V_n for a given normal velocity V_n, or 4 pi phi_0 for the total diffraction potential).
-// Unknowns: phi on the body panels and source strengths mu on the lid panels; rows: the body
-// points, and F + (16 pi^2 / K) mu = 0 at the lid points (F: the interior field of the Green
-// identity plus the lid sources, K = omega^2 / g).
-Eigen::MatrixXcd solve_potential(const InfluenceMatrices& influence, Eigen::Index n_body, double K_1_m,
+// Unknowns: phi on the body panels, source strengths mu on the irregular-frequency lid panels and
+// phi on the damping-lid panels; rows: the body points, F + (16 pi^2 / K) mu = 0 at the irregular-
+// frequency lid points (F: the interior field of the Green identity plus the lid sources,
+// K = omega^2 / g), and the Green identity with free term 4 pi at the damping-lid points. Returns
+// every unknown (rows x columns).
+Eigen::MatrixXcd solve_potential(const InfluenceMatrices& influence, const PanelModel& model, double K_1_m,
                                  const Eigen::MatrixXcd& rhs) {
   const Eigen::Index rows = influence.dipole.rows();
+  const auto n_body = static_cast<Eigen::Index>(model.body_panel_count);
+  const auto n_irregular = static_cast<Eigen::Index>(model.damping_lid_begin) - n_body;
+  const Eigen::Index n_damping = rows - n_body - n_irregular;
+  const double pi = std::numbers::pi;
   Eigen::MatrixXcd system(rows, rows);
   system.leftCols(n_body) = -influence.dipole;
-  system.topLeftCorner(n_body, n_body).diagonal().array() += 2.0 * std::numbers::pi;
-  system.rightCols(rows - n_body) = -4.0 * std::numbers::pi * influence.lid_source;
-  system.bottomRightCorner(rows - n_body, rows - n_body).diagonal().array() -= 16.0 * std::numbers::pi * std::numbers::pi / K_1_m;
-  return Eigen::PartialPivLU<Eigen::MatrixXcd>(system).solve(rhs).topRows(n_body);
+  system.topLeftCorner(n_body, n_body).diagonal().array() += 2.0 * pi;
+  system.middleCols(n_body, n_irregular) = -4.0 * pi * influence.lid_source.leftCols(n_irregular);
+  system.block(n_body, n_body, n_irregular, n_irregular).diagonal().array() -= 16.0 * pi * pi / K_1_m;
+  for (Eigen::Index l = 0; l < n_damping; ++l) {
+    const double eps = model.damping_epsilon[static_cast<std::size_t>(l)];
+    system.col(n_body + n_irregular + l) = std::complex<double>(0.0, eps * K_1_m) * influence.lid_source.col(n_irregular + l);
+  }
+  system.bottomRightCorner(n_damping, n_damping).diagonal().array() += 4.0 * pi;
+  return Eigen::PartialPivLU<Eigen::MatrixXcd>(system).solve(rhs);
 }
 
 }  // namespace
@@ -58,8 +69,8 @@ BemSolver::BemSolver(std::vector<BemBody> bodies, BemSettings settings)
   if (!(settings_.water_density_kg_m3 > 0.0) || !(settings_.gravity_m_s2 > 0.0) || !(settings_.water_depth_m > 0.0)) {
     throw std::invalid_argument("panel solver: water density, gravity and depth must be > 0");
   }
-  model_ = build_panel_model(bodies_, settings_, settings_.remove_irregular_frequencies);
-  model_no_lid_ = build_panel_model(bodies_, settings_, false);
+  model_ = build_panel_model(bodies_, settings_, settings_.remove_irregular_frequencies, true);
+  model_no_lid_ = build_panel_model(bodies_, settings_, false, false);
 }
 
 FrequencyResult BemSolver::solve(double omega, const std::vector<double>& headings_rad) const {
@@ -74,7 +85,7 @@ FrequencyResult BemSolver::solve_with(const GreenFunction& green, double omega,
   const double K_1_m = omega * omega / settings_.gravity_m_s2;
   BemSettings at_frequency = settings_;
   at_frequency.lid.wavenumber_K_1_m = K_1_m;
-  const PanelModel model = settings_.remove_irregular_frequencies ? build_panel_model(bodies_, at_frequency, true) : model_;
+  const PanelModel model = settings_.remove_irregular_frequencies ? build_panel_model(bodies_, at_frequency, true, true) : model_;
   const double rho = settings_.water_density_kg_m3;
   const auto n_body = static_cast<Eigen::Index>(model.body_panel_count);
   const int modes = model.mode_count;
@@ -118,8 +129,14 @@ FrequencyResult BemSolver::solve_with(const GreenFunction& green, double omega,
   }
   const Eigen::MatrixXcd phi_incident = rhs.block(0, modes, n_body, n_heading) / (4.0 * std::numbers::pi);
   const auto t1 = Clock::now();
-  const Eigen::MatrixXcd phi = solve_potential(influence, n_body, K_1_m, rhs);
+  const Eigen::MatrixXcd solution = solve_potential(influence, model, K_1_m, rhs);
+  const Eigen::MatrixXcd phi = solution.topRows(n_body);
   r.solve_s = seconds_since(t1);
+  const auto lid_begin = static_cast<Eigen::Index>(model.damping_lid_begin);
+  const Eigen::Index n_damping = rows - lid_begin;
+  r.lid_radiation_potential = solution.block(lid_begin, 0, n_damping, modes);
+  r.lid_total_potential = solution.block(lid_begin, modes, n_damping, n_heading);
+  r.lid_incident_potential = rhs.block(lid_begin, modes, n_damping, n_heading) / (4.0 * std::numbers::pi);
   r.radiation_potential = phi.leftCols(modes);
   r.scattered_potential = phi.rightCols(n_heading) - phi_incident;  // total minus incident
   r.incident_normal_velocity = dn_incident;
@@ -131,9 +148,17 @@ FrequencyResult BemSolver::solve_with(const GreenFunction& green, double omega,
   r.scattering = i_omega_rho * integrate_on_modes(model, r.scattered_potential);
   r.excitation = r.froude_krylov + r.scattering;
   // Haskind: X_j = i omega rho int (phi_0 n_j - phi_j dphi_0/dn) dS over all body panels, the
-  // incident wave integrated over each panel.
+  // incident wave integrated over each panel, plus i omega rho i eps K int phi_j phi_0 dS over the
+  // damping lids (centroid rule).
+  Eigen::VectorXcd lid_weight(n_damping);
+  for (Eigen::Index l = 0; l < n_damping; ++l) {
+    const auto panel = static_cast<std::size_t>(lid_begin + l);
+    lid_weight(l) = std::complex<double>(0.0, model.damping_epsilon[panel - model.damping_lid_begin] * K_1_m *
+                                                  model.panels[panel].area_m2);
+  }
   r.haskind = i_omega_rho * (model.mode_normal.transpose().cast<std::complex<double>>() * phi0_integral -
-                             r.radiation_potential.transpose() * dn_integral);
+                             r.radiation_potential.transpose() * dn_integral +
+                             r.lid_radiation_potential.transpose() * lid_weight.asDiagonal() * r.lid_incident_potential);
   return r;
 }
 
@@ -146,8 +171,7 @@ Eigen::MatrixXd BemSolver::limit_added_mass(bool infinite_frequency) const {
 Eigen::MatrixXd BemSolver::limit_added_mass_with(const GreenFunction& green) const {
   const PanelModel& model = model_no_lid_;
   const InfluenceMatrices influence = assemble_influence(model, green);
-  const Eigen::MatrixXcd phi = solve_potential(influence, static_cast<Eigen::Index>(model.body_panel_count),
-                                               std::numeric_limits<double>::infinity(),  // no lid rows
+  const Eigen::MatrixXcd phi = solve_potential(influence, model, std::numeric_limits<double>::infinity(),  // no lid rows
                                                -(influence.source * model.mode_normal.cast<std::complex<double>>()));
   return -settings_.water_density_kg_m3 * integrate_on_modes(model, phi).real();
 }

@@ -21,6 +21,11 @@
 // F = 0, mu = 0 and phi is the unique exterior solution at every frequency. The lid term scales with
 // K: in long waves (no irregular frequencies) mu ~ K times the interior field's discretisation
 // error, so the lid leaves phi nearly as without it; in short waves it tends to a Dirichlet lid.
+// Damping lids (physics/bem/damping_lid.hpp): panels on the exterior free surface in a catamaran's
+// gap with unknown phi, rows 4 pi phi_l - sum_j phi_j D_lj - 4 pi sum_m mu_m E_lm
+// + i eps K sum_l' phi_l' E_ll' = b_l, and the columns + i eps K E_il in every row; the Haskind
+// force gains i omega rho i eps K int_lid phi_j phi_0 dS. Without damping lids every row and column
+// is as above.
 // Dense complex LU (Eigen PartialPivLU), all right-hand sides at once.
 // Conventions follow WAMIT: time factor e^{+i omega t}, modes about each body's mesh origin,
 // A_jk - i B_jk / omega = -rho int phi_k n_j dS, X_j = i omega rho int (phi_0 + phi_s) n_j dS for
@@ -53,6 +58,9 @@ struct FrequencyResult {
   Eigen::MatrixXcd radiation_potential;   // (body panels x modes) phi_k for unit mode velocity (m^2/s per m/s)
   Eigen::MatrixXcd scattered_potential;   // (body panels x headings) phi_s for unit amplitude (m^2/s per m)
   Eigen::MatrixXcd incident_normal_velocity;  // (body panels x headings) dphi_0/dn (m/s per m)
+  Eigen::MatrixXcd lid_radiation_potential;   // (damping-lid panels x modes) phi_k (m^2/s per m/s)
+  Eigen::MatrixXcd lid_total_potential;       // (damping-lid panels x headings) phi_0 + phi_s (m^2/s per m)
+  Eigen::MatrixXcd lid_incident_potential;    // (damping-lid panels x headings) phi_0 (m^2/s per m)
   double assembly_s = 0.0;             // wall time of the influence matrices (s)
   double solve_s = 0.0;                // wall time of the LU factorisation and solves (s)
 };
@@ -85,7 +93,7 @@ class BemSolver {
   const std::vector<BemBody>& bodies() const { return bodies_; }
   const BemSettings& settings() const { return settings_; }
   // The panel model (body panels, then the lids at their nominal panel size when the settings ask
-  // for them; solve() refines the lid panels in short waves).
+  // for them, then the damping lids; solve() refines the irregular-frequency lid panels in short waves).
   const PanelModel& model() const { return model_; }
   int mode_count() const { return model_.mode_count; }
 
@@ -93,7 +101,7 @@ class BemSolver {
   std::vector<BemBody> bodies_;
   BemSettings settings_;
   PanelModel model_;          // with lids when settings ask for them
-  PanelModel model_no_lid_;   // for the frequency limits
+  PanelModel model_no_lid_;   // for the frequency limits (no lid of either kind)
 };
 
 }  // namespace ctvsim::bem

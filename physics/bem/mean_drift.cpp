@@ -22,10 +22,22 @@ Eigen::MatrixXcd far_field_amplitude(const BemSolver& solver, const FrequencyRes
                               i_omega * model.mode_normal.cast<std::complex<double>>() * motions;
   // Far-field factor k / (tanh kh + kh sech^2 kh) of the wave part of G (-> k in deep water).
   const double factor = deep ? k : k / (std::tanh(k * h) + k * h / std::pow(std::cosh(k * h), 2));
+  // The damping lids' term - i eps K int_lid G phi of Green's identity, phi the total potential
+  // (physics/bem/damping_lid.hpp): a source density i eps K phi beside the body's V_n.
+  const auto n_lid = r.lid_total_potential.rows();
+  Eigen::MatrixXcd lid_source = r.lid_total_potential + i_omega * r.lid_radiation_potential * motions;
+  for (Eigen::Index l = 0; l < n_lid; ++l) {
+    lid_source.row(l) *= std::complex<double>(0.0, model.damping_epsilon[static_cast<std::size_t>(l)] * w * w / s.gravity_m_s2);
+  }
+  const auto lid_begin = static_cast<Eigen::Index>(model.damping_lid_begin);
   Eigen::MatrixXcd amplitude(angles_rad.size(), n_heading);
   for (Eigen::Index a = 0; a < angles_rad.size(); ++a) {
     const double c = std::cos(angles_rad(a)), sn = std::sin(angles_rad(a));
-    Eigen::VectorXcd weight_phi(n_body), weight_vn(n_body);
+    Eigen::VectorXcd weight_phi(n_body), weight_vn(n_body), weight_lid(n_lid);
+    for (Eigen::Index l = 0; l < n_lid; ++l) {
+      const PanelGeometry& g = model.panels[static_cast<std::size_t>(lid_begin + l)];
+      weight_lid(l) = g.area_m2 * std::polar(1.0, k * (g.centroid_m.x() * c + g.centroid_m.y() * sn));  // Z(0) = 1
+    }
     for (Eigen::Index i = 0; i < n_body; ++i) {
       const PanelGeometry& g = model.panels[static_cast<std::size_t>(i)];
       const Eigen::Vector3d& x = g.centroid_m;
@@ -45,8 +57,9 @@ Eigen::MatrixXcd far_field_amplitude(const BemSolver& solver, const FrequencyRes
       weight_phi(i) = g.area_m2 * dn;
       weight_vn(i) = g.area_m2 * e_value;
     }
-    const Eigen::VectorXcd kochin = (weight_phi.transpose() * phi - weight_vn.transpose() * vn).transpose() /
-                                    (4.0 * std::numbers::pi);
+    const Eigen::VectorXcd kochin =
+        (weight_phi.transpose() * phi - weight_vn.transpose() * vn - weight_lid.transpose() * lid_source).transpose() /
+        (4.0 * std::numbers::pi);
     amplitude.row(a) = (-2.0 * std::numbers::pi * w * factor / s.gravity_m_s2) * kochin.transpose();
   }
   return amplitude;
@@ -71,7 +84,24 @@ Eigen::MatrixXd far_field_mean_drift(const BemSolver& solver, const FrequencyRes
       drift(1, hd) += power * (std::sin(beta) - std::sin(angles(a))) * d_theta;
     }
   }
-  return scale * drift;
+  // The waves' momentum absorbed by the damping lids: P / C along beta, P = (rho omega / 2) eps K
+  // int_lid |phi|^2 dS of the total potential (incident, scattered and radiated by the motions).
+  const PanelModel& model = solver.model();
+  const double w = r.omega_rad_s, K = w * w / s.gravity_m_s2;
+  const Eigen::MatrixXcd lid_phi = r.lid_total_potential + std::complex<double>(0.0, w) * r.lid_radiation_potential * motions;
+  Eigen::MatrixXd absorbed = Eigen::MatrixXd::Zero(2, drift.cols());
+  for (Eigen::Index hd = 0; hd < drift.cols(); ++hd) {
+    double power = 0.0;
+    for (Eigen::Index l = 0; l < lid_phi.rows(); ++l) {
+      const auto panel = static_cast<std::size_t>(l);
+      power += model.damping_epsilon[panel] * model.panels[model.damping_lid_begin + panel].area_m2 * std::norm(lid_phi(l, hd));
+    }
+    power *= 0.5 * s.water_density_kg_m3 * w * K;
+    const double beta = r.headings_rad[static_cast<std::size_t>(hd)];
+    absorbed(0, hd) = power * k / w * std::cos(beta);
+    absorbed(1, hd) = power * k / w * std::sin(beta);
+  }
+  return scale * drift + absorbed;
 }
 
 }  // namespace ctvsim::bem

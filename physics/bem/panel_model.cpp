@@ -7,7 +7,8 @@
 
 namespace ctvsim::bem {
 
-PanelModel build_panel_model(const std::vector<BemBody>& bodies, const BemSettings& settings, bool with_lids) {
+PanelModel build_panel_model(const std::vector<BemBody>& bodies, const BemSettings& settings, bool with_lids,
+                             bool with_damping_lids) {
   PanelModel model;
   if (bodies.empty()) throw std::invalid_argument("panel solver: no bodies");
   std::vector<PanelMesh> lids;
@@ -42,6 +43,15 @@ PanelModel build_panel_model(const std::vector<BemBody>& bodies, const BemSettin
     for (const Panel& p : lids[b].panels) {
       model.panels.push_back(panel_geometry(p, Eigen::Vector3d::Zero()));
       model.body_of_panel.push_back(static_cast<int>(b));
+    }
+  }
+  model.damping_lid_begin = model.panels.size();
+  for (std::size_t b = 0; with_damping_lids && b < bodies.size(); ++b) {
+    if (!bodies[b].damping_lid) continue;
+    for (const Panel& p : make_damping_lid(bodies[b].mesh, bodies[b].position_m, *bodies[b].damping_lid).panels) {
+      model.panels.push_back(panel_geometry(p, Eigen::Vector3d::Zero()));
+      model.body_of_panel.push_back(static_cast<int>(b));
+      model.damping_epsilon.push_back(bodies[b].damping_lid->epsilon);
     }
   }
   model.mode_normal = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(model.body_panel_count), model.mode_count);

@@ -198,6 +198,31 @@ bem::PanelMesh read_mesh(const RunReader& r, const json& mesh, const std::string
   throw RunFileError(r.file(), path + "/generator", mesh.at("generator"), "\"catamaran\", \"vertical_cylinder\" or \"hemisphere\"");
 }
 
+// A body's damping lid, "damping_lid": {"epsilon": eps, "x_min_m": .., "x_max_m": .., "panel_size_m": ..}
+// (x in the body's mesh frame; unset x ends: the demi-hulls' waterline overlap).
+bem::DampingLidSpec read_damping_lid(const RunReader& r, const json& lid, const std::string& path) {
+  if (!lid.is_object()) {
+    throw RunFileError(r.file(), path, lid, "an object with epsilon and optional x_min_m, x_max_m, panel_size_m");
+  }
+  static const std::vector<std::string> known{"epsilon", "x_min_m", "x_max_m", "panel_size_m"};
+  for (const auto& [key, value] : lid.items()) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      throw RunFileError(r.file(), path + "/" + key, value, "one of the keys epsilon, x_min_m, x_max_m, panel_size_m");
+    }
+  }
+  bem::DampingLidSpec spec;
+  spec.epsilon = r.number(lid, "epsilon", path, 0.0, bem::kMaxDampingLidEpsilon);
+  const double big = 1e4;
+  if (lid.contains("x_min_m")) spec.x_min_m = r.number(lid, "x_min_m", path, -big, big);
+  if (lid.contains("x_max_m")) spec.x_max_m = r.number(lid, "x_max_m", path, -big, big);
+  if (spec.x_min_m && spec.x_max_m && !(*spec.x_max_m > *spec.x_min_m)) {
+    throw RunFileError(r.file(), path + "/x_max_m", lid.at("x_max_m"),
+                       fmt::format("a number above x_min_m = {:g}", *spec.x_min_m));
+  }
+  spec.panel_size_m = r.number(lid, "panel_size_m", path, 1e-3, big, 0.0);
+  return spec;
+}
+
 // Reads and checks the whole run file; throws RunFileError or std::exception with a clear message.
 BemRun read_run(const std::string& file) {
   std::ifstream in(file);
@@ -261,6 +286,7 @@ BemRun read_run(const std::string& file) {
     out.mass.mass_kg = r.number(body, "mass_kg", path, 0.0, 1e12, 0.0);
     out.mass.cog_m = r.vector3(body, "cog_m", path, Eigen::Vector3d::Zero());
     out.radii_of_gyration_m = r.vector3(body, "radii_of_gyration_m", path, Eigen::Vector3d::Zero());
+    if (body.contains("damping_lid")) out.damping_lid = read_damping_lid(r, body.at("damping_lid"), path + "/damping_lid");
     run.bodies.push_back(out);
     run.generated.push_back(generated);
   }

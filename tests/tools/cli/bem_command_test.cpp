@@ -193,3 +193,33 @@ TEST_CASE("ctvsim bem: a bottom-mounted cylinder needs a finite depth and takes 
   CHECK_FALSE(fs::exists(work / "out"));
   fs::remove_all(work);
 }
+
+TEST_CASE("ctvsim bem: a damping lid is checked: its keys, epsilon's range and a body with a gap") {
+  const fs::path work = make_temp_dir("bem-lid");
+  nlohmann::json run = run_file_json();
+  run["bodies"][0]["damping_lid"] = {{"epsilon", 1.5}};
+  write_text(work / "eps.json", run.dump(2));
+  const auto [eps_code, eps_err] = run_bem(work, "eps.json");
+  CHECK(eps_code == 2);
+  CHECK(eps_err.find("eps.json: /bodies/0/damping_lid/epsilon: 1.5; allowed: a number from 0 to 1") != std::string::npos);
+  run["bodies"][0]["damping_lid"] = {{"epsilon", 0.05}, {"width_m", 2.0}};
+  write_text(work / "key.json", run.dump(2));
+  const auto [key_code, key_err] = run_bem(work, "key.json");
+  CHECK(key_code == 2);
+  CHECK(key_err.find("key.json: /bodies/0/damping_lid/width_m: 2.0; allowed: one of the keys epsilon") != std::string::npos);
+  run["bodies"][0]["damping_lid"] = {{"epsilon", 0.05}, {"x_min_m", 1.0}, {"x_max_m", -1.0}};
+  write_text(work / "range.json", run.dump(2));
+  const auto [range_code, range_err] = run_bem(work, "range.json");
+  CHECK(range_code == 2);
+  CHECK(range_err.find("range.json: /bodies/0/damping_lid/x_max_m: -1.0; allowed: a number above x_min_m = 1") !=
+        std::string::npos);
+  // The hemisphere has one waterline loop: no gap for a lid.
+  run["bodies"][0]["damping_lid"] = {{"epsilon", 0.05}};
+  write_text(work / "gap.json", run.dump(2));
+  const auto [gap_code, gap_err] = run_bem(work, "gap.json");
+  CHECK(gap_code == 2);
+  CHECK(gap_err.find("gap.json: ") != std::string::npos);
+  CHECK(gap_err.find("damping lid: the station") != std::string::npos);
+  CHECK_FALSE(fs::exists(work / "out"));
+  fs::remove_all(work);
+}
