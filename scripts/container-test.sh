@@ -46,7 +46,7 @@ cat > "$work/input/tiny.json" <<'JSON'
   "sea_states": [{"hs_m": 1.75, "tp_s": 11.3, "gamma": 3.3, "spreading_s": 10}],
   "headings_deg": [0, 90],
   "runs_per_case": 2,
-  "simulation": {"duration_s": 60, "ramp_s": 10, "dt_s": 0.01, "radiation": "state_space", "memory_s": 30},
+  "simulation": {"duration_s": 60, "ramp_s": 10, "dt_s": 0.01, "radiation": "state_space", "memory_s": 60},
   "waves": {"energy_cut": 1e-3, "directions": 21, "random_amplitudes": false},
   "output": {"database": "/work/tiny.sqlite", "time_series": "worst", "time_series_dt_s": 0.5}
 }

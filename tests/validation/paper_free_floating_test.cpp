@@ -159,6 +159,13 @@ TEST_CASE("paper CTV free in beam seas: roll and sway-load RMS within 3% of the 
   const engine::OdeThread ode_thread;
   const engine::Model model = engine::build_model(in);
   const engine::ModelData& m = model.data();
+  // The model's own radiation (the fitted state space and A_inf) against the database, about G.
+  const engine::RadiationFidelity& fidelity = model.radiation_fidelity();
+  MESSAGE("radiation model vs database over " << fidelity.lo_rad_s << " .. " << fidelity.hi_rad_s << " rad/s: A "
+                                              << fidelity.added_mass << " (" << fidelity.added_mass_pair << "), B "
+                                              << fidelity.damping << " (" << fidelity.damping_pair << ")");
+  CHECK(fidelity.added_mass <= 0.02);
+  CHECK(fidelity.damping <= 0.02);
 
   // Time domain: mean squares over the runs.
   double roll2 = 0.0, sway2 = 0.0, roll4 = 0.0;

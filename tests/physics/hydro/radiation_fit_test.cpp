@@ -69,9 +69,11 @@ TEST_CASE("the fitted A_inf agrees with the file's PER = 0 rows (sphere, WAMIT)"
 
 TEST_CASE("paper CTV: A(w) and B(w) rebuilt from K and the fitted A_inf within 2% of each pair's scale, 0.3-3 rad/s") {
   const RadiationData data = radiation_data(paper_ctv());
+  // The paper campaigns' time step and memory (campaigns/paper-hs175.json, simulation): the gap's
+  // damped standing wave at 2.6-2.7 rad/s rings for about a minute.
   RetardationOptions opt;
   opt.dt_s = 0.01;
-  opt.memory_s = 30.0;
+  opt.memory_s = 60.0;
   const RetardationFunctions k = retardation_functions(data, opt);
   const AddedMassInfFit fit = fit_added_mass_inf(data, retardation_transfer(k), k.memory_s);
   const RadiationMismatch with_fit = radiation_mismatch(data, retardation_transfer(k), fit.added_mass_inf, 0.3, 3.0);
