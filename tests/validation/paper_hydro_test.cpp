@@ -171,6 +171,10 @@ TEST_CASE("paper CTV + pile database: a coarse recomputation agrees with the com
   bodies[0].name = "ctv";
   bodies[0].mesh = ctvsim::bem::make_catamaran_mesh(catamaran_spec(ctv_mesh));
   bodies[0].position_m = vector3(run.at("bodies").at(0).at("position_m"));
+  const json& lid = run.at("bodies").at(0).at("damping_lid");  // the run file's damping lid
+  bodies[0].damping_lid = ctvsim::bem::DampingLidSpec{};
+  bodies[0].damping_lid->epsilon = lid.at("epsilon").get<double>();
+  bodies[0].damping_lid->panel_size_m = lid.at("panel_size_m").get<double>();
   bodies[1].name = "pile";
   bodies[1].mesh = ctvsim::bem::make_vertical_cylinder_mesh(pile_spec);
   bodies[1].position_m = vector3(pile.at("position_m"));
@@ -219,14 +223,15 @@ TEST_CASE("paper CTV + pile database: a coarse recomputation agrees with the com
   }
 }
 
-// Newman (1962): the power a mode radiates to infinity is the damping's, so
-// B_jj = k / (8 pi rho g C_g) int_0^2pi |X_j(beta)|^2 dbeta (C_g the group velocity), for the vessel
-// alone and with the fixed pile alike (both symmetric about y = 0: twice the integral over the
-// committed 0-180 deg, trapezoidal at 15 deg). An independent check of the radiation against the
-// diffraction solution. Measured on the committed files (docs/paper-case/hydro.md), up to
-// 2.4 rad/s: heave, roll, pitch within 0.4% of each B_jj's largest value over frequency, surge,
-// sway, yaw within 2.0%; session 2's files (a lid 0.6 m under the surface) missed heave by 15%.
-TEST_CASE("paper databases: damping and far-field excitation satisfy the energy relation") {
+// Newman (1962): the power a mode radiates to infinity is
+// B_far,jj = k / (8 pi rho g C_g) int_0^2pi |X_j(beta)|^2 dbeta (C_g the group velocity), for the
+// vessel alone and with the fixed pile alike (both symmetric about y = 0: twice the integral over
+// the committed 0-180 deg, trapezoidal at 15 deg). The damping lid in the gap dissipates the rest
+// of the work, so B_jj >= B_far,jj (equality without a lid; the balance with the lid's dissipation
+// is tests/physics/bem/damping_lid_test.cpp's). An independent check of the radiation against the
+// diffraction solution, up to 2.4 rad/s, within 1% (heave, roll, pitch) and 2.5% (surge, sway,
+// yaw) of each B_jj's largest value over frequency.
+TEST_CASE("paper databases: damping and far-field excitation satisfy the energy inequality") {
   for (const std::string name : {"ctv25_alone", "ctv25_pile"}) {
     CAPTURE(name);
     const ctvsim::hydro::HydroDatabase db = ctvsim::hydro::read_wamit(kHydroDir + name);
@@ -252,7 +257,7 @@ TEST_CASE("paper databases: damping and far-field excitation satisfy the energy 
           integral += 0.5 * (x0 + x1) * (db.beta_rad[ib + 1] - db.beta_rad[ib]);
         }
         const double far_field = k / (8.0 * std::numbers::pi * db.rho_kg_m3 * db.g_m_s2 * group_velocity) * 2.0 * integral;
-        CHECK(std::abs(far_field - db.damping[iw](dof, dof)) <= tolerance * scale);
+        CHECK(far_field <= db.damping[iw](dof, dof) + tolerance * scale);
       }
     }
   }

@@ -87,7 +87,7 @@ TEST_CASE("ctvsim hydro rao with several headings: each heading's rows equal the
   CHECK(three.err == one.err);  // the natural frequencies do not depend on the heading
 
   const std::vector<std::string> single = lines_of(one.out), several = lines_of(three.out);
-  REQUIRE(single.size() > 30);  // header + the database's 35 frequencies
+  REQUIRE(single.size() > 30);  // header + the database's 44 frequencies
   CHECK(single.front().rfind("omega_rad_s,period_s,surge_amp_m_per_m", 0) == 0);
   CHECK(several.front() == "heading_deg," + single.front());
   REQUIRE(several.size() == 1 + 3 * (single.size() - 1));
