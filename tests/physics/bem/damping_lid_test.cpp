@@ -16,6 +16,7 @@
 #include "physics/bem/bem_solver.hpp"
 #include "physics/bem/body_generators.hpp"
 #include "physics/bem/catamaran_mesh.hpp"
+#include "physics/bem/mean_drift.hpp"
 #include "physics/bem/rankine_panel.hpp"
 #include "tests/physics/bem/bem_test_support.hpp"
 
@@ -217,6 +218,34 @@ TEST_CASE("eps = 0.05 in the gap of a catamaran: A, B symmetric, B positive, ene
                        << ", lid " << lid);
       CHECK(far <= r.damping(j, j) * 1.01);
       CHECK(far + lid == doctest::Approx(r.damping(j, j)).epsilon(0.02));
+      // The same far field from the radiation potentials alone (the mean drift's far-field
+      // amplitude, whose Green identity includes the lid's term): unit velocity in mode j radiates
+      // 2 rho g C_g / (pi k) int |A|^2 dtheta = B_far,jj.
+      FrequencyResult radiated = r;
+      radiated.headings_rad = {0.0};
+      radiated.scattered_potential = Eigen::MatrixXcd::Zero(r.radiation_potential.rows(), 1);
+      radiated.incident_normal_velocity = Eigen::MatrixXcd::Zero(r.radiation_potential.rows(), 1);
+      radiated.lid_total_potential = Eigen::MatrixXcd::Zero(r.lid_radiation_potential.rows(), 1);
+      Eigen::MatrixXcd unit_velocity = Eigen::MatrixXcd::Zero(r.radiation_potential.cols(), 1);
+      unit_velocity(j, 0) = 1.0 / std::complex<double>(0.0, omega);
+      Eigen::VectorXd angles(180);
+      for (int a = 0; a < 180; ++a) angles(a) = 2.0 * kPi * a / 180.0;
+      const Eigen::MatrixXcd amplitude = far_field_amplitude(solver, radiated, unit_velocity, angles);
+      const double kochin_far = 2.0 * rho * g * group_velocity / (kPi * r.wavenumber_1_m) *
+                                amplitude.col(0).cwiseAbs2().sum() * 2.0 * kPi / 180.0;
+      radiated.lid_radiation_potential.setZero();  // the same without the lid's term
+      const double kochin_no_lid = 2.0 * rho * g * group_velocity / (kPi * r.wavenumber_1_m) *
+                                   far_field_amplitude(solver, radiated, unit_velocity, angles).col(0).cwiseAbs2().sum() *
+                                   2.0 * kPi / 180.0;
+      MESSAGE("omega " << omega << " mode " << j + 1 << ": far field from the radiation potentials " << kochin_far
+                       << ", without the lid's term " << kochin_no_lid);
+      // Centroid rule of the far-field integral: 2.4% on roll at 2.2 rad/s, where the lid takes 1%.
+      CHECK(kochin_far + lid == doctest::Approx(r.damping(j, j)).epsilon(0.04));
+      // Where the lid's term moves the far field by more than 10% (heave at 2.2, roll at 3.9 rad/s),
+      // it brings the balance at least 3 times closer.
+      if (std::abs(kochin_no_lid - kochin_far) > 0.1 * kochin_far) {
+        CHECK(std::abs(kochin_no_lid + lid - r.damping(j, j)) > 3.0 * std::abs(kochin_far + lid - r.damping(j, j)));
+      }
     }
   }
 }
