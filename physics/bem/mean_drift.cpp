@@ -84,24 +84,7 @@ Eigen::MatrixXd far_field_mean_drift(const BemSolver& solver, const FrequencyRes
       drift(1, hd) += power * (std::sin(beta) - std::sin(angles(a))) * d_theta;
     }
   }
-  // The waves' momentum absorbed by the damping lids: P / C along beta, P = (rho omega / 2) eps K
-  // int_lid |phi|^2 dS of the total potential (incident, scattered and radiated by the motions).
-  const PanelModel& model = solver.model();
-  const double w = r.omega_rad_s, K = w * w / s.gravity_m_s2;
-  const Eigen::MatrixXcd lid_phi = r.lid_total_potential + std::complex<double>(0.0, w) * r.lid_radiation_potential * motions;
-  Eigen::MatrixXd absorbed = Eigen::MatrixXd::Zero(2, drift.cols());
-  for (Eigen::Index hd = 0; hd < drift.cols(); ++hd) {
-    double power = 0.0;
-    for (Eigen::Index l = 0; l < lid_phi.rows(); ++l) {
-      const auto panel = static_cast<std::size_t>(l);
-      power += model.damping_epsilon[panel] * model.panels[model.damping_lid_begin + panel].area_m2 * std::norm(lid_phi(l, hd));
-    }
-    power *= 0.5 * s.water_density_kg_m3 * w * K;
-    const double beta = r.headings_rad[static_cast<std::size_t>(hd)];
-    absorbed(0, hd) = power * k / w * std::cos(beta);
-    absorbed(1, hd) = power * k / w * std::sin(beta);
-  }
-  return scale * drift + absorbed;
+  return scale * drift;
 }
 
 }  // namespace ctvsim::bem

@@ -16,12 +16,13 @@ Eigen::MatrixXcd far_field_amplitude(const BemSolver& solver, const FrequencyRes
 
 // Mean drift force (2 x headings: Fx, Fy in N per m^2 of amplitude squared, world axes) on all bodies
 // together, from the energy-conserving form of the far-field momentum balance,
-// F = rho g (Cg / C) / (pi k) int_0^2pi |A(theta)|^2 (e_beta - e_theta) dtheta + (P / C) e_beta, for
-// bodies without external damping (fixed, or freely floating). P is the mean power the damping lids
-// absorb, (rho omega / 2) eps K int_lid |phi|^2 dS (physics/bem/damping_lid.hpp), and P / C the
-// momentum of the absorbed waves (Longuet-Higgins 1977, J. Fluid Mech. 82: an absorber of power P
-// feels P / C along the waves); without damping lids P = 0.
-// The far field includes the lids' term of Green's identity.
+// F = rho g (Cg / C) / (pi k) int_0^2pi |A(theta)|^2 (e_beta - e_theta) dtheta, for bodies without
+// external damping (fixed, or freely floating). The far field includes the damping lids' term of
+// Green's identity. With damping lids the far-field momentum balance is the force on the bodies and
+// the lids together, and exceeds this one by P / C along the waves (P the power the lids absorb,
+// C the phase speed); the lids' own force, their dissipative pressure rho mu phi on the sloping
+// surface, is P / C too (a plane wave on a lid: mean force k / omega times the dissipation), so
+// this form is the bodies' share.
 Eigen::MatrixXd far_field_mean_drift(const BemSolver& solver, const FrequencyResult& result,
                                      const Eigen::MatrixXcd& motions, int angle_count = 360);
 
