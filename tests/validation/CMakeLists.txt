@@ -17,7 +17,7 @@ ctvsim_add_doctest(test_validation_free_floating
   SOURCES paper_free_floating_test.cpp ../engine/ode_process.cpp
   LIBS ctvsim_campaign ctvsim_scheduler ctvsim_engine NO_SANITIZE TIMEOUT 600)
 # The paper CTV + pile excitation interpolated between the committed grid points against the panel
-# solver run there on the committed mesh (8 frequencies, about 10 s in Release): Release only.
+# solver run there on the committed mesh (8 frequencies, about 25 s in Release): Release only.
 ctvsim_add_doctest(test_validation_excitation
   SOURCES excitation_interpolation_test.cpp
   LIBS ctvsim_bem_run_file ctvsim_bem ctvsim_hydro fmt::fmt NO_SANITIZE TIMEOUT 300)

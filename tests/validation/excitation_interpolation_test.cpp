@@ -3,16 +3,13 @@
 // panel problem built from the committed run file (campaigns/hydro/ctv25_pile.json) by the reader of
 // `ctvsim bem`, the database read from the run file's output prefix with the WAMIT reader.
 //
-// Rule: at 0.55-1.55 rad/s, the DOFs that carry each heading's load (surge, heave, pitch at 172.5 and
-// 180 deg; sway, heave, roll at 82.5, 90 and 97.5 deg; at 37.5 deg every DOF whose |X| is at least 20%
-// of its scale) within 1% in |X| and 1 deg in phase, and every DOF within 2% of its scale in
-// |X_interpolated - X_direct|; the scale of a DOF is its largest |X| over the committed headings at
-// that frequency (directly computed). At 1.95-2.25 rad/s the grid does not resolve X to that: the
-// hull's length (k L / 2 = 5.4 rad at 2.05 rad/s), the heave-pitch resonance of the water between
-// the demi-hulls (1.7-2.0 rad/s) and the pile's scattered wave vary X within a grid step; there
-// every DOF within 20% of its scale (measured: at most 17%, docs/paper-case/hydro.md,
-// "Interpolation"). The headings 90 and 180 deg are grid headings (interpolated in frequency only).
-// Frequencies avoid the gap resonances (2.6-2.8 and 3.3-3.8 rad/s), left out of the grid.
+// Rule: at frequencies between grid points from 0.575 to 2.26 rad/s (across the heave-pitch gap
+// mode at 1.6-2.0 rad/s and the hull-length scale k L / 2 = 5 rad at 2 rad/s), the DOFs that carry
+// each heading's load (surge, heave, pitch at 172.5 and 180 deg; sway, heave, roll at 82.5, 90 and
+// 97.5 deg; at 37.5 deg every DOF whose |X| is at least 20% of its scale) within 1% in |X| and 1 deg
+// in phase, and every DOF within 2% of its scale in |X_interpolated - X_direct|; the scale of a DOF
+// is its largest |X| over the committed headings at that frequency (directly computed). The
+// headings 90 and 180 deg are grid headings (interpolated in frequency only).
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -79,10 +76,9 @@ TEST_CASE("paper CTV + pile: excitation interpolated between the committed grid 
     if (beta_deg > 80.0 && beta_deg < 100.0) return {1, 2, 3};
     return {};
   };
-  for (const double omega : {0.55, 0.75, 1.05, 1.25, 1.55, 1.95, 2.05, 2.25}) {
+  for (const double omega : {0.575, 0.775, 1.075, 1.275, 1.5125, 1.9625, 2.0625, 2.2625}) {
     CAPTURE(omega);
     REQUIRE(between_grid_points(db.omega_rad_s, omega));
-    const bool resolved = omega < 1.6;
     const ctvsim::bem::FrequencyResult direct = solver.solve(omega, headings_rad);
     for (int dof = 0; dof < 6; ++dof) {
       CAPTURE(dof);
@@ -98,10 +94,6 @@ TEST_CASE("paper CTV + pile: excitation interpolated between the committed grid 
         const double scaled_error = std::abs(x_interp - x_direct) / scale;
         table += fmt::format("{:5.2f} {:6.1f} {:4d} {:9.3f} {:8.3f} {:10.3f} {:12.3f}\n", omega, beta_deg, dof + 1,
                              std::abs(x_direct) / scale, 100.0 * modulus_error, phase_error_deg, 100.0 * scaled_error);
-        if (!resolved) {
-          CHECK(scaled_error <= 0.2);
-          continue;
-        }
         CHECK(scaled_error <= 0.02);
         const std::vector<int> named = carrying(beta_deg);
         const bool carries = named.empty() ? std::abs(x_direct) >= 0.2 * scale
