@@ -197,6 +197,7 @@ void check_radiation(const hydro::RadiationData& radiation, const RadiationModel
   f.lo_rad_s = m.discretisation.omega_rad_s.minCoeff();
   f.hi_rad_s = m.discretisation.omega_rad_s.maxCoeff();
   f.added_mass_inf_fitted = m.inputs.vessel.hydro.ogilvie_infinite_frequency;
+  f.added_mass_inf_fitted_O = model.added_mass_inf_fit.added_mass_inf;
   if (model.added_mass_inf_fit.file_minus_fit) f.added_mass_inf_file_minus_fit = *model.added_mass_inf_fit.file_minus_fit;
   const hydro::RadiationMismatch e = hydro::radiation_mismatch(radiation, model.transfer(), m.A_inf_O, f.lo_rad_s,
                                                                f.hi_rad_s, hydro::motion_transform_to_O(m.p_OG_B_m));

@@ -69,8 +69,9 @@ struct RadiationFidelity {
   std::string damping_pair;                                      // where
   std::vector<RadiationPairMismatch> pairs;                      // every free-DOF pair (i <= j)
   bool added_mass_inf_fitted = true;                             // A_inf fitted (true) or the file's (false)
+  std::optional<Eigen::Matrix<double, 6, 6>> added_mass_inf_fitted_O;  // the fitted A_inf about O: kg, kg m, kg m^2
   std::optional<Eigen::Matrix<double, 6, 6>> added_mass_inf_file_minus_fit;  // the file's A_inf less the
-                                                                 // fitted one, about O: kg, kg m, kg m^2
+                                                                 // fitted one, about O, same units
 };
 
 struct ModelData;  // engine/model_data.hpp: the engine's internal view

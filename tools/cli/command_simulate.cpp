@@ -32,6 +32,14 @@ nlohmann::ordered_json radiation_json(const engine::RadiationFidelity& f) {
   j["damping_mismatch"] = f.damping;
   j["damping_mismatch_at"] = f.damping_pair;
   j["added_mass_inf"] = f.added_mass_inf_fitted ? "fitted" : "file";
+  if (f.added_mass_inf_file_minus_fit) {
+    // The file's PER = 0 rows less the fitted A_inf, per DOF, as a fraction of the fitted diagonal.
+    nlohmann::ordered_json relative;
+    const auto& d = *f.added_mass_inf_file_minus_fit;
+    const Eigen::Matrix<double, 6, 6>& fitted = *f.added_mass_inf_fitted_O;
+    for (int i = 0; i < 6; ++i) relative[hydro::dof_name(i)] = fitted(i, i) != 0.0 ? d(i, i) / fitted(i, i) : 0.0;
+    j["added_mass_inf_file_minus_fit"] = relative;
+  }
   nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
   for (const engine::RadiationPairMismatch& p : f.pairs) {
     pairs.push_back({{"pair", std::string(hydro::dof_name(p.i)) + "-" + hydro::dof_name(p.j)},
