@@ -226,7 +226,7 @@ TEST_CASE("paper CTV + pile database: a coarse recomputation agrees with the com
 // Newman (1962): the power a mode radiates to infinity is
 // B_far,jj = k / (8 pi rho g C_g) int_0^2pi |X_j(beta)|^2 dbeta (C_g the group velocity), for the
 // vessel alone and with the fixed pile alike (both symmetric about y = 0: twice the integral over
-// the committed 0-180 deg, trapezoidal at 15 deg). The damping lid in the gap dissipates the rest
+// the committed 0-180 deg, trapezoidal at 5 deg). The damping lid in the gap dissipates the rest
 // of the work, so B_jj >= B_far,jj (equality without a lid; the balance with the lid's dissipation
 // is tests/physics/bem/damping_lid_test.cpp's). An independent check of the radiation against the
 // diffraction solution, up to 2.4 rad/s, within 1% (heave, roll, pitch) and 2.5% (surge, sway,
@@ -236,7 +236,7 @@ TEST_CASE("paper databases: damping and far-field excitation satisfy the energy 
     CAPTURE(name);
     const ctvsim::hydro::HydroDatabase db = ctvsim::hydro::read_wamit(kHydroDir + name);
     REQUIRE(db.excitation.has_value());
-    REQUIRE(db.beta_rad.size() == 13u);
+    REQUIRE(db.beta_rad.size() == 37u);
     REQUIRE(std::abs(db.beta_rad.back() - db.beta_rad.front() - std::numbers::pi) < 1e-9);
     const ctvsim::waves::Water water{db.depth_m, db.g_m_s2};
     for (int dof = 0; dof < 6; ++dof) {
