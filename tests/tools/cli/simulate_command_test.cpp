@@ -47,7 +47,7 @@ fs::path make_temp_dir() {
 
 }  // namespace
 
-TEST_CASE("simulate: the paper CTV's run obeys Coulomb at every step and its slip events are drawn") {
+TEST_CASE("simulate: the paper CTV's run obeys Coulomb at every step, its slip events are drawn, its radiation is the database's") {
   const fs::path dir = make_temp_dir();
   const SimulateOutcome outcome =
       simulate("campaigns/paper-hs175.json --heading 0 --seed 1 --plot '" + (dir / "plot").string() +
@@ -60,6 +60,14 @@ TEST_CASE("simulate: the paper CTV's run obeys Coulomb at every step and its sli
   CHECK(c.at("coulomb_slide_breach").get<double>() < 0.01);
   CHECK(c.at("coulomb_stick_breach").get<double>() < 0.01);
   CHECK(c.at("slips_over_threshold").get<int>() > 0);
+  // The radiation model against its database: every free pair about G (surge, heave, roll, pitch:
+  // 10 pairs), the largest within the 2% the paper database is held to, A_inf fitted.
+  const nlohmann::json& radiation = result.at("radiation");
+  CHECK(radiation.at("pairs").size() == 10u);
+  CHECK(radiation.at("added_mass_mismatch").get<double>() <= 0.02);
+  CHECK(radiation.at("damping_mismatch").get<double>() <= 0.02);
+  CHECK(radiation.at("added_mass_inf").get<std::string>() == "fitted");
+  CHECK(radiation.at("added_mass_inf_file_minus_fit").size() == 6u);
   CHECK(fs::file_size(dir / "plot" / "slip_events.png") > 10000);
   CHECK(fs::file_size(dir / "plot" / "slip_events.svg") > 10000);
   fs::remove_all(dir);
