@@ -5,7 +5,7 @@
 # Usage: campaigns/hydro/regenerate.sh [CTVSIM]   (default: build/release/bin/ctvsim)
 # The run files hold every input (geometry, panel counts, periods, headings, depth); the output
 # prefixes are relative to them, so the files land next to this script. Both runs together take
-# about 20 CPU-minutes (117 periods, 37 headings, parallel over periods); see
+# about 15 CPU-minutes (117 periods, 37 headings, parallel over periods); see
 # docs/paper-case/hydro.md for the mesh and the grid.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
