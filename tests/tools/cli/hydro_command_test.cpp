@@ -146,5 +146,23 @@ TEST_CASE("ctvsim hydro rao: a bad heading or plotted DOF exits 2 naming the opt
   const Outcome no_plot = run_rao("--heading 0 --format csv --plot-dof heave", dir);
   CHECK(no_plot.exit_code == 2);
   CHECK(no_plot.err.find("--plot") != std::string::npos);
+  const Outcome lock = run_rao("--heading 90 --format json --lock-at keel", dir);
+  CHECK(lock.exit_code == 2);
+  CHECK(lock.err.find("--lock-at") != std::string::npos);
+  CHECK(lock.out.empty());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("ctvsim hydro rao locks at G by default and says where: the roll root moves from 2.15 (O) to 2.01 rad/s (G)") {
+  const fs::path dir = make_temp_dir();
+  const Outcome at_g = run_rao("--heading 90 --format json", dir);
+  const Outcome at_o = run_rao("--heading 90 --format json --lock-at origin", dir);
+  REQUIRE(at_g.exit_code == 0);
+  REQUIRE(at_o.exit_code == 0);
+  const nlohmann::json g = nlohmann::json::parse(at_g.out), o = nlohmann::json::parse(at_o.out);
+  CHECK(g["lock_point_m"] == nlohmann::json::array({-1.1, 0.0, 1.0}));
+  CHECK(o["lock_point_m"] == nlohmann::json::array({0.0, 0.0, 0.0}));
+  CHECK(g["natural_frequency"]["roll"]["omega_rad_s"].get<double>() == doctest::Approx(2.01).epsilon(0.01));
+  CHECK(o["natural_frequency"]["roll"]["omega_rad_s"].get<double>() == doctest::Approx(2.15).epsilon(0.01));
   fs::remove_all(dir);
 }
