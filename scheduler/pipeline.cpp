@@ -25,14 +25,18 @@ namespace {
 struct Token {
   std::size_t index = 0;            // canonical job index
   engine::RunResult result;         // key set by the input stage, the rest by the run stage
+  std::string input_error;          // the CaseInputError that kept the job from running, if any
 };
 
-// Runs FN on KEY, turning an exception into a failed result, and stamps key and wall time.
-engine::RunResult run_one(const JobFunction& fn, const engine::JobKey& key) {
+// Runs FN on KEY, turning an exception into a failed result, and stamps key and wall time; a
+// CaseInputError's message goes to INPUT_ERROR instead.
+engine::RunResult run_one(const JobFunction& fn, const engine::JobKey& key, std::string& input_error) {
   const auto start = std::chrono::steady_clock::now();
   engine::RunResult result;
   try {
     result = fn(key);
+  } catch (const CaseInputError& e) {
+    input_error = e.what();
   } catch (const std::exception& e) {
     result = engine::RunResult{};
     result.status = engine::RunStatus::failed;
@@ -55,6 +59,19 @@ StopOutcome outcome_of(const engine::RunResult& result) {
 
 }  // namespace
 
+int max_worker_threads() {
+  constexpr int kThreadsPerHardwareThread = 4;
+  return kThreadsPerHardwareThread * std::max(1, tbb::info::default_concurrency());
+}
+
+void check_thread_count(int threads) {
+  if (threads < 0 || threads > max_worker_threads()) {
+    throw std::invalid_argument("--threads is " + std::to_string(threads) + "; allowed: 0 (every core) to " +
+                                std::to_string(max_worker_threads()) + " (4 x the " +
+                                std::to_string(tbb::info::default_concurrency()) + " hardware threads)");
+  }
+}
+
 RunSummary run_jobs(const JobSpace& space, JobRange range, const std::vector<StoredJob>& stored,
                     const JobFunction& fn, const ResultSink& sink, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -65,11 +82,13 @@ RunSummary run_jobs(const JobSpace& space, JobRange range, const std::vector<Sto
   if (options.early_stop.has_value() && (range.begin != 0 || range.end != space.job_count())) {
     throw std::invalid_argument("early stop needs the whole campaign on one node; it cannot be used with shards");
   }
+  check_thread_count(options.threads);
   RunSummary summary;
   summary.shard_jobs = range.size();
 
-  // Which jobs of the range are stored already (one bit per job).
-  std::vector<bool> is_stored(range.size(), false);
+  // The stored jobs of the range as ascending canonical indices, walked alongside the range by the
+  // input stage: the resume check costs memory per stored run, not per job of the shard.
+  std::vector<std::size_t> stored_in_range;
   std::vector<StoredJob> stored_sorted = stored;
   std::sort(stored_sorted.begin(), stored_sorted.end(), [](const StoredJob& a, const StoredJob& b) {
     return std::tie(a.sea_state_index, a.heading_index, a.seed) < std::tie(b.sea_state_index, b.heading_index, b.seed);
@@ -81,11 +100,14 @@ RunSummary run_jobs(const JobSpace& space, JobRange range, const std::vector<Sto
       continue;  // not a job of this campaign's space: cannot be, the store checked the fingerprint
     }
     const std::size_t index = space.index_of(job.sea_state_index, job.heading_index, job.seed);
-    if (index >= range.begin && index < range.end && !is_stored[index - range.begin]) {
-      is_stored[index - range.begin] = true;
-      ++summary.already_stored;
+    if (index >= range.begin && index < range.end) {
+      stored_in_range.push_back(index);
     }
   }
+  // Canonical order is (sea state, heading, seed) order: the indices are ascending already.
+  stored_in_range.erase(std::unique(stored_in_range.begin(), stored_in_range.end()), stored_in_range.end());
+  summary.already_stored = stored_in_range.size();
+  std::size_t next_stored = 0;  // the first of stored_in_range not behind the input stage
 
   std::unique_ptr<EarlyStop> early_stop;
   if (options.early_stop.has_value()) {
@@ -120,7 +142,10 @@ RunSummary run_jobs(const JobSpace& space, JobRange range, const std::vector<Sto
         return nullptr;
       }
       const std::size_t index = next++;
-      if (is_stored[index - range.begin]) {
+      while (next_stored < stored_in_range.size() && stored_in_range[next_stored] < index) {
+        ++next_stored;
+      }
+      if (next_stored < stored_in_range.size() && stored_in_range[next_stored] == index) {
         continue;
       }
       if (early_stop != nullptr && early_stop->stopped(space.case_of(index))) {
@@ -133,10 +158,19 @@ RunSummary run_jobs(const JobSpace& space, JobRange range, const std::vector<Sto
     }
   };
   auto compute = [&fn](std::shared_ptr<Token> token) -> std::shared_ptr<Token> {
-    token->result = run_one(fn, token->result.key);
+    token->result = run_one(fn, token->result.key, token->input_error);
     return token;
   };
   auto output = [&](std::shared_ptr<Token> token) {
+    if (!token->input_error.empty()) {
+      ++summary.not_run_bad_input;
+      if (std::find(summary.input_errors.begin(), summary.input_errors.end(), token->input_error) ==
+          summary.input_errors.end()) {
+        summary.input_errors.push_back(token->input_error);
+      }
+      progress.drop_from_total(1);
+      return;
+    }
     engine::RunResult& result = token->result;
     if (early_stop != nullptr) {
       const std::size_t case_index = space.case_of(token->index);
@@ -171,7 +205,8 @@ RunSummary run_jobs(const JobSpace& space, JobRange range, const std::vector<Sto
   });
   progress.finish();
   summary.interrupted = options.interrupt != nullptr && options.interrupt->load() != 0 &&
-                        summary.already_stored + summary.run + summary.early_stopped < summary.shard_jobs;
+                        summary.already_stored + summary.run + summary.early_stopped + summary.not_run_bad_input <
+                            summary.shard_jobs;
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

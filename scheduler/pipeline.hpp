@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "engine/run_result.hpp"
@@ -20,8 +22,16 @@
 
 namespace ctvsim::scheduler {
 
-// Computes one job; may throw (the run is then recorded as failed with the exception's message).
-// Called concurrently from the worker threads.
+// Thrown by a job function when the job's case cannot be run from the campaign's input (bad input
+// found late, e.g. a case whose Model cannot be built): the job is neither run nor handed to the
+// sink; run_jobs counts it and keeps the message (RunSummary::input_errors).
+class CaseInputError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// Computes one job; may throw (the run is then recorded as failed with the exception's message,
+// except for a CaseInputError). Called concurrently from the worker threads.
 using JobFunction = std::function<engine::RunResult(const engine::JobKey&)>;
 
 // Receives each finished run, in canonical order, from one thread at a time; may block (back-pressure)
@@ -50,6 +60,14 @@ struct RunOptions {
   double progress_line_interval_s = 10.0;            // plain lines: one per interval
 };
 
+// Returns the most worker threads a run may ask for: 4 x the hardware threads (beyond the cores
+// more threads only contend; tens of thousands exhaust TBB's allocator).
+int max_worker_threads();
+
+// Throws std::invalid_argument naming --threads, its value and the allowed range when THREADS is
+// negative or above max_worker_threads() (0 means every core).
+void check_thread_count(int threads);
+
 // What a campaign run did.
 struct RunSummary {
   std::size_t shard_jobs = 0;           // jobs in the shard
@@ -57,6 +75,8 @@ struct RunSummary {
   std::size_t run = 0;                  // computed and handed to the sink in this session
   std::size_t failed = 0;               // of those, failed
   std::size_t early_stopped = 0;        // not needed after their case stopped early
+  std::size_t not_run_bad_input = 0;    // jobs whose function threw CaseInputError: not run, not stored
+  std::vector<std::string> input_errors;  // the distinct messages of those, in job order
   bool interrupted = false;             // a signal stopped it before the shard was done
   double wall_time_s = 0.0;             // of this session
 };

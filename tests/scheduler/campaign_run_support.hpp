@@ -21,7 +21,7 @@ struct TestRun {
   std::filesystem::path db;
   int threads = 2;
   std::optional<std::string> shard_flag;         // --shard I/N
-  std::optional<int> shard_count_flag;           // --shard-count N
+  std::optional<std::uint64_t> shard_count_flag;  // --shard-count N
   std::string fingerprint = "fp-run";
   int job_sleep_us = 0;                          // makes each job take at least this long
   EnvironmentLookup environment = process_environment;

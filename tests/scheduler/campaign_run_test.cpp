@@ -114,7 +114,7 @@ TEST_CASE("three shards by --shard, by Slurm and by Kubernetes variables merge t
       } else if (how == "slurm") {
         pids.push_back(spawn_helper(db, 1, 0, "-", "-",
                                     {"SLURM_ARRAY_TASK_ID=" + std::to_string(i + 1), "SLURM_ARRAY_TASK_MIN=1",
-                                     "SLURM_ARRAY_TASK_COUNT=3"}));
+                                     "SLURM_ARRAY_TASK_MAX=3", "SLURM_ARRAY_TASK_STEP=1", "SLURM_ARRAY_TASK_COUNT=3"}));
       } else {
         pids.push_back(spawn_helper(db, 1, 0, "-", "3", {"JOB_COMPLETION_INDEX=" + std::to_string(i)}));
       }

@@ -186,7 +186,7 @@ TEST_CASE("ctvsim run in three shards (--shard, Slurm, Kubernetes) + ctvsim merg
       } else if (how == "slurm") {
         code = ctvsim({"run", campaign.string(), "--db", db, "--quiet"},
                       {"SLURM_ARRAY_TASK_ID=" + std::to_string(5 + i), "SLURM_ARRAY_TASK_MIN=5",
-                       "SLURM_ARRAY_TASK_COUNT=3"});
+                       "SLURM_ARRAY_TASK_MAX=7", "SLURM_ARRAY_TASK_STEP=1", "SLURM_ARRAY_TASK_COUNT=3"});
       } else {
         code = ctvsim({"run", campaign.string(), "--db", db, "--shard-count", "3", "--quiet"},
                       {"JOB_COMPLETION_INDEX=" + std::to_string(i)});
@@ -233,44 +233,122 @@ TEST_CASE("ctvsim run and merge: bad inputs exit 2 and change nothing") {
   CHECK(ctvsim({"merge", (dir / "m.sqlite").string(), corrupt.string()}) == 2);
   CHECK(file_bytes(corrupt) == corrupt_before);
 
-  if (std::filesystem::is_directory("/sys")) {
-    CHECK(ctvsim({"run", campaign.string(), "--db", "/sys/ctvsim.sqlite", "--quiet"}) == 2);
-  }
+  // A database whose directory cannot be created (its parent is a file).
+  std::ofstream(dir / "a-file") << "not a directory";
+  CHECK(ctvsim({"run", campaign.string(), "--db", (dir / "a-file" / "ctvsim.sqlite").string(), "--quiet"}) == 2);
   // --new replaces a database of another campaign.
   CHECK(finished(ctvsim({"run", other.string(), "--db", db.string(), "--new", "--quiet"})));
   CHECK(store::read_runs(db).size() == 3);
 }
 
-TEST_CASE("ctvsim run: a case whose Model cannot be built is bad input: exit 2, the case named, nothing written") {
+TEST_CASE("ctvsim run: a case whose Model cannot be built is bad input: exit 2, the case named, none of its runs stored") {
   if (!sphere_ready()) {
     MESSAGE("skipped: the validation data (wamit/Sphere) is not there");
     return;
   }
   const auto dir = fresh_directory("cli-model");
   const auto campaign = sphere_campaign(dir, 1, 2, "bad-model");
-  // The sphere's database has waves from 180 deg only: the case at 90 deg needs excitation the
-  // database does not have, which only building its Model finds.
-  edit_campaign(campaign, [](nlohmann::json& j) { j["headings_deg"] = {180, 90}; });
-  CHECK(ctvsim({"validate", campaign.string()}) == 0);
   const auto db = dir / "bad-model.sqlite";
   const auto err = dir / "stderr.txt";
-  const int code = wait_exit(spawn_process(CTVSIM_CLI, {"run", campaign.string(), "--db", db.string(), "--quiet"}, {},
-                                           "/dev/null", err.string()));
-  const std::string message = read_text(err);
-  CAPTURE(message);
-  CHECK(code == 2);
-  CHECK(!std::filesystem::exists(db));
-  CHECK(message.find("the model of 1 of 2 cases cannot be built") != std::string::npos);
-  CHECK(message.find("case 1 (sea state 0: Hs 1 m, Tp 9 s; heading 90 deg)") != std::string::npos);
-  CHECK(message.find("heading 180") == std::string::npos);
-  CHECK(message.find("nothing was run") != std::string::npos);
-  // A database of the same campaign that already exists is not touched either.
-  edit_campaign(campaign, [](nlohmann::json& j) { j["headings_deg"] = {180}; });
-  REQUIRE(finished(ctvsim({"run", campaign.string(), "--db", db.string(), "--quiet"})));
-  const auto before = file_bytes(db);
-  edit_campaign(campaign, [](nlohmann::json& j) { j["headings_deg"] = {180, 90}; });
-  CHECK(ctvsim({"run", campaign.string(), "--db", db.string(), "--new", "--quiet"}) == 2);
-  CHECK(file_bytes(db) == before);
+  const auto run = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"run", campaign.string(), "--db", db.string(), "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return wait_exit(spawn_process(CTVSIM_CLI, args, {}, "/dev/null", err.string()));
+  };
+  // The sphere's database has waves from 180 deg only: a case at 90 deg needs excitation the
+  // database does not have, which only building its Model finds.
+  SUBCASE("the first case: found before the database is opened, nothing written") {
+    edit_campaign(campaign, [](nlohmann::json& j) { j["headings_deg"] = {90, 180}; });
+    CHECK(ctvsim({"validate", campaign.string()}) == 0);
+    CHECK(run({}) == 2);
+    const std::string message = read_text(err);
+    CAPTURE(message);
+    CHECK(!std::filesystem::exists(db));
+    CHECK(message.find("the model of case 0 (sea state 0: Hs 1 m, Tp 9 s; heading 90 deg) cannot be built") !=
+          std::string::npos);
+    CHECK(message.find("nothing was run and no database was written") != std::string::npos);
+    // A database of the same campaign that already exists is not touched either, even with --new.
+    edit_campaign(campaign, [](nlohmann::json& j) { j["headings_deg"] = {180}; });
+    REQUIRE(finished(ctvsim({"run", campaign.string(), "--db", db.string(), "--quiet"})));
+    const auto before = file_bytes(db);
+    edit_campaign(campaign, [](nlohmann::json& j) { j["headings_deg"] = {90, 180}; });
+    CHECK(run({"--new"}) == 2);
+    CHECK(file_bytes(db) == before);
+  }
+  SUBCASE("a later case: built when its jobs come up; its jobs are neither run nor stored, the others are") {
+    edit_campaign(campaign, [](nlohmann::json& j) { j["headings_deg"] = {180, 90}; });
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      CAPTURE(attempt);
+      CHECK(run({}) == 2);
+      const std::string message = read_text(err);
+      CAPTURE(message);
+      CHECK(message.find("2 jobs were not run because their input is bad") != std::string::npos);
+      CHECK(message.find("the model of case 1 (sea state 0: Hs 1 m, Tp 9 s; heading 90 deg) cannot be built") !=
+            std::string::npos);
+      CHECK(message.find("heading 180") == std::string::npos);
+      const auto runs = store::read_runs(db);
+      CHECK(runs.size() == 2);
+      for (const auto& r : runs) {
+        CHECK(r.key.heading_index == 0);
+        CHECK(r.status == engine::RunStatus::ok);
+      }
+    }
+  }
+}
+
+TEST_CASE("ctvsim run: hostile flags and cluster variables exit 2 naming the flag or variable; 64-bit shards") {
+  if (!sphere_ready()) {
+    MESSAGE("skipped: the validation data (wamit/Sphere) is not there");
+    return;
+  }
+  const auto dir = fresh_directory("cli-flags");
+  const auto campaign = sphere_campaign(dir, 1, 2);
+  const auto db = dir / "a.sqlite";
+  const auto err = dir / "stderr.txt";
+  // Runs `ctvsim run CAMPAIGN ARGS --quiet` with EXTRA_ENV; returns the exit code, stderr in ERR.
+  const auto run = [&](std::vector<std::string> args, const std::vector<std::string>& extra_env = {}) {
+    args.insert(args.begin(), {"run", campaign.string()});
+    args.emplace_back("--quiet");
+    return wait_exit(spawn_process(CTVSIM_CLI, args, extra_env, "/dev/null", err.string()));
+  };
+  struct Hostile {
+    std::vector<std::string> args;
+    std::vector<std::string> env;
+    std::string named;  // what the message must name
+  };
+  const std::vector<Hostile> hostile = {
+      {{"--db", db.string(), "--threads", "100000"}, {}, "--threads is 100000; allowed: 0 (every core) to"},
+      {{"--db", db.string(), "--threads", "-1"}, {}, "--threads is -1"},
+      {{"--db", ""}, {}, "--db is empty"},
+      {{"--db", db.string()}, {"SLURM_ARRAY_TASK_ID=1"}, "SLURM_ARRAY_TASK_COUNT, SLURM_ARRAY_TASK_MIN"},
+      {{"--db", db.string()}, {"SLURM_ARRAY_TASK_COUNT=3"}, "SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_MIN"},
+      {{"--db", db.string()},
+       {"SLURM_ARRAY_TASK_ID=1", "SLURM_ARRAY_TASK_COUNT=3", "SLURM_ARRAY_TASK_MIN=0", "SLURM_ARRAY_TASK_MAX=2"},
+       "SLURM_ARRAY_TASK_STEP is not set"},
+      {{"--db", db.string(), "--shard", "0/18446744073709551616"}, {}, "beyond the largest value allowed"},
+      {{"--db", db.string(), "--shard-count", "99999999999999999999"}, {"JOB_COMPLETION_INDEX=0"}, "--shard-count"},
+      {{"--db", db.string(), "--shard-count", "-2"}, {"JOB_COMPLETION_INDEX=0"}, "--shard-count is '-2'"},
+  };
+  for (const Hostile& h : hostile) {
+    CAPTURE(h.named);
+    CHECK(run(h.args, h.env) == 2);
+    const std::string message = read_text(err);
+    CAPTURE(message);
+    CHECK(message.find(h.named) != std::string::npos);
+    CHECK(!std::filesystem::exists(db));
+    CHECK(!std::filesystem::exists(dir / "sphere.sqlite"));  // the campaign's own database
+  }
+  // Shard counts beyond 32 bits are neither truncated nor negative: 2 jobs in 2^32 + 1 shards
+  // leave shard 0 empty, and shard 2^31 of 2^31 + 1 holds the second job.
+  CHECK(run({"--db", db.string(), "--shard", "0/4294967297"}) == 0);
+  CHECK(read_text(err).find("shard 0/4294967297: 0 jobs") != std::string::npos);
+  CHECK(store::read_runs(db).empty());
+  const auto wide = dir / "wide.sqlite";
+  CHECK(run({"--db", wide.string(), "--shard", "2147483648/2147483649"}) == 0);
+  CHECK(read_text(err).find("shard 2147483648/2147483649: 1 jobs") != std::string::npos);
+  const auto runs = store::read_runs(wide);
+  REQUIRE(runs.size() == 1);
+  CHECK(runs[0].key.run_seed == 1);
 }
 
 TEST_CASE("ctvsim run with early_stop: each case stops at the first seed-ordered prefix meeting every target") {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "scheduler/interrupt.hpp"
+#include "scheduler/shard.hpp"
 #include "tests/scheduler/campaign_run_support.hpp"
 
 int main(int argc, char** argv) {
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
     run.shard_flag = argv[4];
   }
   if (std::string(argv[5]) != "-") {
-    run.shard_count_flag = std::atoi(argv[5]);
+    run.shard_count_flag = ctvsim::scheduler::parse_shard_count(argv[5]);
   }
   run.fingerprint = argv[6];
   const ctvsim::scheduler::InterruptGuard guard;

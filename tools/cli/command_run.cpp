@@ -1,6 +1,7 @@
 // `ctvsim run`: runs every job of a campaign (or of one shard of it) not yet in its database.
 // Wiring: campaign reader -> store (fingerprint check, resume set) -> scheduler pipeline with the
 // engine job -> the store's writer thread. Exit codes of INTERFACE.md.
+#include <cinttypes>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include <tbb/global_control.h>
+#include <tbb/info.h>
 
 #include "engine/ode_runtime.hpp"
 #include "scheduler/engine_job.hpp"
@@ -27,9 +29,9 @@ namespace {
 // The options of one `ctvsim run` invocation.
 struct RunCommandOptions {
   std::string campaign;
-  std::string db;
+  std::optional<std::string> db;
   std::optional<std::string> shard;
-  std::optional<int> shard_count;
+  std::optional<std::string> shard_count;
   int threads = 0;
   bool new_database = false;
   bool quiet = false;
@@ -89,18 +91,22 @@ std::vector<scheduler::StoredJob> stored_jobs(const std::vector<store::StoredOut
 int run_campaign(const RunCommandOptions& options) {
   const scheduler::Campaign campaign = campaign::load_campaign(options.campaign);
   const scheduler::JobSpace space = scheduler::job_space(campaign);
-  const scheduler::Shard shard =
-      scheduler::resolve_shard(options.shard, options.shard_count, scheduler::process_environment);
+  if (options.db.has_value() && options.db->empty()) {
+    throw std::invalid_argument("--db is empty; give a database path, or leave --db out for the campaign's "
+                                "output.database");
+  }
+  scheduler::check_thread_count(options.threads);
+  const std::optional<std::uint64_t> shard_count =
+      options.shard_count.has_value() ? std::optional(scheduler::parse_shard_count(*options.shard_count))
+                                      : std::nullopt;
+  const scheduler::Shard shard = scheduler::resolve_shard(options.shard, shard_count, scheduler::process_environment);
   if (campaign.early_stop.has_value() && shard.count > 1) {
     throw std::invalid_argument("campaign '" + options.campaign +
                                 "' asks for early_stop, which needs the whole campaign on one node; "
                                 "remove early_stop to run it in shards");
   }
-  if (options.threads < 0) {
-    throw std::invalid_argument("--threads is " + std::to_string(options.threads) + "; it must be >= 1 (0 = every core)");
-  }
   const std::filesystem::path db_path =
-      options.db.empty() ? campaign.output.database : std::filesystem::path(options.db);
+      options.db.has_value() ? std::filesystem::path(*options.db) : campaign.output.database;
   const scheduler::JobRange range = scheduler::shard_range(space.job_count(), shard);
 
   const engine::OdeProcess ode;
@@ -109,18 +115,23 @@ int run_campaign(const RunCommandOptions& options) {
   {
     // Joins TBB's worker threads before ODE is closed (ode_runtime.hpp).
     tbb::task_scheduler_handle workers{tbb::attach{}};
-    // Every Model of the shard first: input that no Model can be built from is bad input (exit 2),
-    // found before the database is opened or any run starts.
-    const auto models = std::make_shared<const scheduler::CaseModels>(
-        campaign, scheduler::cases_in_range(space, range), options.threads);
+    // Models are built as their cases come up; the first case's is built before the database is
+    // opened, so input that no Model can be built from is bad input (exit 2) with nothing written.
+    scheduler::RunOptions run_options;
+    run_options.threads = options.threads;
+    const std::size_t threads = options.threads > 0 ? static_cast<std::size_t>(options.threads)
+                                                    : static_cast<std::size_t>(tbb::info::default_concurrency());
+    const auto models =
+        std::make_shared<scheduler::CaseModels>(campaign, threads * run_options.tokens_per_thread + 1);
+    if (range.size() > 0) {
+      models->model(space.case_of(range.begin));
+    }
     store::ResultsDatabase db(db_path, campaign_record(campaign),
                               options.new_database ? store::OpenPolicy::replace : store::OpenPolicy::resume,
                               CTVSIM_VERSION);
     const auto stored = stored_jobs(db.stored_outcomes(), space, range, failed);
 
     const scheduler::InterruptGuard interrupt;
-    scheduler::RunOptions run_options;
-    run_options.threads = options.threads;
     run_options.interrupt = &interrupt.flag();
     run_options.early_stop = campaign.early_stop;
     run_options.progress = scheduler::progress_style_for_stderr(options.quiet);
@@ -132,13 +143,22 @@ int run_campaign(const RunCommandOptions& options) {
   }
   failed += summary.failed;
   std::fprintf(stderr,
-               "ctvsim run: shard %d/%d: %zu jobs, %zu stored before, %zu run now (%zu failed), %zu not needed "
+               "ctvsim run: shard %" PRIu64 "/%" PRIu64 ": %zu jobs, %zu stored before, %zu run now (%zu failed), %zu not needed "
                "(early stop); %zu failed runs in total; database %s\n",
                shard.index, shard.count, summary.shard_jobs, summary.already_stored, summary.run, summary.failed,
                summary.early_stopped, failed, db_path.c_str());
   if (summary.interrupted) {
     std::fprintf(stderr, "ctvsim run: interrupted; the finished runs are stored, rerun the same command to resume\n");
     return kExitInterrupted;
+  }
+  if (summary.not_run_bad_input > 0) {
+    std::fprintf(stderr, "ctvsim run: campaign '%s': %zu jobs were not run because their input is bad:\n",
+                 options.campaign.c_str(), summary.not_run_bad_input);
+    for (const std::string& error : summary.input_errors) {
+      std::fprintf(stderr, "  %s\n", error.c_str());
+    }
+    std::fprintf(stderr, "ctvsim run: the runs of the other cases are stored; nothing was stored for these\n");
+    return kExitBadInput;
   }
   return failed > 0 ? kExitRunsFailed : kExitDone;
 }

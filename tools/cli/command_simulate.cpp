@@ -15,6 +15,7 @@
 #include "engine/ode_runtime.hpp"
 #include "engine/run.hpp"
 #include "physics/hydro/dof.hpp"
+#include "scheduler/unsigned_text.hpp"
 #include "tools/campaign/campaign_reader.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/report/slip_events_plot.hpp"
@@ -56,7 +57,7 @@ nlohmann::ordered_json radiation_json(const engine::RadiationFidelity& f) {
 struct SimulateOptions {
   std::string campaign;
   double heading_deg = 0.0;
-  long long seed = 0;
+  std::string seed;                                              // run seed, 0..2^64-1
   int sea_state = 0;
   std::string out;
   std::string plot_dir;                                          // slip-events figure to this directory
@@ -138,8 +139,15 @@ int simulate(const SimulateOptions& options) {
                  options.sea_state, n_sea_states - 1, options.campaign.c_str(), n_sea_states);
     return kExitBadInput;
   }
-  if (!std::isfinite(options.heading_deg) || options.seed < 0) {
-    std::fprintf(stderr, "ctvsim simulate: --heading must be finite and --seed >= 0\n");
+  if (!std::isfinite(options.heading_deg)) {
+    std::fprintf(stderr, "ctvsim simulate: --heading must be finite\n");
+    return kExitBadInput;
+  }
+  std::uint64_t run_seed = 0;
+  try {
+    run_seed = scheduler::parse_unsigned(options.seed, "--seed");
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "ctvsim simulate: %s; nothing was run\n", e.what());
     return kExitBadInput;
   }
   engine::CaseInputs inputs;
@@ -156,7 +164,7 @@ int simulate(const SimulateOptions& options) {
   key.campaign_seed = campaign.seed;
   key.sea_state_index = options.sea_state;
   key.heading_deg = options.heading_deg;
-  key.run_seed = static_cast<std::uint64_t>(options.seed);
+  key.run_seed = run_seed;
   for (std::size_t i = 0; i < campaign.headings_deg.size(); ++i) {
     if (campaign.headings_deg[i] == options.heading_deg) {
       key.heading_index = static_cast<int>(i);
@@ -196,7 +204,7 @@ int simulate(const SimulateOptions& options) {
     std::filesystem::create_directories(options.plot_dir);
     const report::SlipEventPlotSpec spec{
         fmt::format("heading {:g} deg, sea state {}, seed {} of {}", options.heading_deg, options.sea_state,
-                    options.seed, campaign.name),
+                    run_seed, campaign.name),
         campaign.criteria.slip_threshold_m, campaign.criteria.slip_min_stick_s,
         campaign.landing.contact.mu_static, campaign.landing.contact.mu_dynamic, from_s, to_s};
     report::write_slip_events_plot(*result.series, spec, options.plot_dir, "slip_events");
@@ -220,7 +228,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   static SimulateOptions options;
   cmd->add_option("CAMPAIGN", options.campaign, "Campaign file (JSON)")->required();
   cmd->add_option("--heading", options.heading_deg, "Wave heading, deg (coming from, 0 = head seas)")->required();
-  cmd->add_option("--seed", options.seed, "Run seed")->required();
+  cmd->add_option("--seed", options.seed, "Run seed, 0..2^64-1")->required();
   cmd->add_option("--sea-state", options.sea_state, "Sea-state index (from 0)");
   cmd->add_option("--out", options.out, "Time-series CSV file");
   cmd->add_option("--plot", options.plot_dir, "Directory for the run's slip-events figure (slip_events.png, .svg)");

@@ -89,3 +89,20 @@ TEST_CASE("simulate: a figure window outside the analysed window exits 2, names 
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("simulate: a seed that is not in 0..2^64-1 exits 2 naming --seed; one beyond 2^63 runs as given, not clamped") {
+  const fs::path dir = make_temp_dir();
+  for (const char* seed : {"18446744073709551616", "-1", "1e3", "0x10", "''"}) {
+    CAPTURE(seed);
+    const SimulateOutcome outcome =
+        simulate(std::string("campaigns/paper-hs175.json --heading 0 --seed ") + seed, dir);
+    CHECK(outcome.exit_code == 2);
+    CHECK(outcome.err.find("--seed") != std::string::npos);
+    CHECK(outcome.out.empty());
+  }
+  const SimulateOutcome big = simulate("campaigns/paper-hs175.json --heading 0 --seed 9223372036854775809", dir);
+  INFO(big.err);
+  REQUIRE(big.exit_code == 0);
+  CHECK(nlohmann::json::parse(big.out).at("seed").get<std::uint64_t>() == 9223372036854775809ULL);
+  fs::remove_all(dir);
+}
