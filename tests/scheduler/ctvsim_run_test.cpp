@@ -165,6 +165,49 @@ TEST_CASE("ctvsim run: 1 and 2 threads give bit-identical rows; kill -9 then rer
   CHECK(dump_campaign_rows(killed) == dump_campaign_rows(one));
 }
 
+// Returns the peak resident memory (VmHWM) of the live process PID, in MB.
+double peak_memory_mb(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) {
+      return std::stod(line.substr(6)) / 1024.0;  // kB
+    }
+  }
+  return -1.0;
+}
+
+TEST_CASE("ctvsim run of 3.6e9 jobs: the first row comes after one case's Model, memory does not grow with the jobs") {
+  if (!sphere_ready()) {
+    MESSAGE("skipped: the validation data (wamit/Sphere) is not there");
+    return;
+  }
+  // 3,600 sea states x 1 heading x 1,000,000 runs. Building every case's Model up front, or one bit
+  // per job in the resume check (450 MB), would show here; one Model of the sphere is about 20 MB.
+  const auto dir = fresh_directory("cli-huge");
+  const auto campaign = sphere_campaign(dir, 1, 1'000'000, "huge");
+  edit_campaign(campaign, [](nlohmann::json& j) {
+    nlohmann::json seas = nlohmann::json::array();
+    for (int s = 0; s < 3600; ++s) {
+      seas.push_back({{"hs_m", 1.0 + 2.5e-4 * s}, {"tp_s", 9.0}, {"gamma", 3.3}});
+    }
+    j["sea_states"] = seas;
+  });
+  REQUIRE(ctvsim({"validate", campaign.string()}) == 0);
+  const auto db = dir / "huge.sqlite";
+  for (int session = 0; session < 2; ++session) {
+    CAPTURE(session);
+    const pid_t pid = spawn_ctvsim({"run", campaign.string(), "--db", db.string(), "--threads", "1", "--quiet"});
+    wait_for_committed_runs(db, 2 * (session + 1), 120);
+    const double peak_mb = peak_memory_mb(pid);
+    kill(pid, SIGTERM);
+    CHECK(wait_exit(pid) == 130);
+    CAPTURE(peak_mb);
+    CHECK(peak_mb > 0.0);
+    CHECK(peak_mb < 150.0);
+  }
+}
+
 TEST_CASE("ctvsim run in three shards (--shard, Slurm, Kubernetes) + ctvsim merge equals one node") {
   if (!sphere_ready()) {
     MESSAGE("skipped: the validation data (wamit/Sphere) is not there");
