@@ -3,7 +3,7 @@ add_library(ctvsim_doctest_main STATIC doctest_main.cpp)
 target_link_libraries(ctvsim_doctest_main PUBLIC doctest::doctest)
 target_compile_definitions(ctvsim_doctest_main PUBLIC
   CTVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  CTVSIM_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/../shared/validation"
+  CTVSIM_VALIDATION_DIR="${PROJECT_SOURCE_DIR}/tests/data"
   CTVSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # The suites of the sanitizer build (`make test-sanitize` builds this target, not the whole tree).

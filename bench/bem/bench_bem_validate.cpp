@@ -23,7 +23,7 @@ using namespace ctvsim::bem;
 // Runs the sweep and prints the figures.
 int main(int argc, char** argv) {
   if (argc < 2 || !test::have_wamit()) {
-    std::printf("usage: bench_bem_validate Sphere|Cylinder|Ellipsoid|RM3 [N | T1.0 T2.0 ...] (needs shared/validation)\n");
+    std::printf("usage: bench_bem_validate Sphere|Cylinder|Ellipsoid|RM3 [N | T1.0 T2.0 ...] (reads tests/data/wamit)\n");
     return argc < 2 ? 2 : 0;
   }
   const std::string name = argv[1];

@@ -1,7 +1,7 @@
 // Radiation memory force per time step for 4 free DOFs (surge, heave, roll, pitch):
 // state space (exact FOH discretisation) against direct convolution, 30 s memory at dt = 0.01 s.
 // Figures are thread CPU time per step, the velocity synthesis subtracted.
-// Usage: bench_radiation [WAMIT_PREFIX] (default ../shared/validation/wamit/Sphere/sphere).
+// Usage: bench_radiation [WAMIT_PREFIX] (default tests/data/wamit/Sphere/sphere).
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -41,7 +41,7 @@ double velocity(int d, int k) {
 
 int main(int argc, char** argv) {
   using namespace ctvsim::hydro;
-  const std::string prefix = argc > 1 ? argv[1] : "../shared/validation/wamit/Sphere/sphere";
+  const std::string prefix = argc > 1 ? argv[1] : "tests/data/wamit/Sphere/sphere";
   const BodyHydro body = select_body(read_wamit(prefix), 0);
   const RadiationData data = radiation_data(body);
   RetardationOptions ro;

@@ -1,4 +1,4 @@
-// Paths of the WAMIT validation runs (../shared/validation/wamit, see its README) for the hydro tests.
+// Paths of the WAMIT validation runs (tests/data/wamit, see its README) for the hydro tests.
 #pragma once
 
 #include <filesystem>
