@@ -91,18 +91,12 @@ void check_calm(const CaseInputs& in, double normal_x_cosine = 1.0) {
 }  // namespace
 
 TEST_CASE("calm water, rigid fender: 600 s stuck, drift < 1 mm, trim of the independent equilibrium within 1%") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   check_calm(testing::landing_case());
 }
 
 TEST_CASE("calm water, fender ends between the tubes: wedged on their inner sides, same trim") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   // The campaign's ctv25 fender (0.6 m straight, radius 0.25 m) on tubes 1.2 m apart (radius 0.2 m):
   // its end caps rest on the tubes' inner sides. Reference geometry: cap centre 0.3 m from the tube
   // axis laterally, 0.45 m away in all, so each normal is sqrt(0.45^2 - 0.3^2) / 0.45 off x.
@@ -115,10 +109,7 @@ TEST_CASE("calm water, fender ends between the tubes: wedged on their inner side
 }
 
 TEST_CASE("calm water, compliant fender: the deflection of its curve at the contact force") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   CaseInputs in = testing::landing_case();
   in.landing.contact.model = ContactModel::compliant;
   in.landing.contact.force_deflection_m_N = {{0.05, 20e3}, {0.10, 60e3}, {0.15, 150e3}};

@@ -57,10 +57,7 @@ CaseInputs short_oblique_case() {
 }  // namespace
 
 TEST_CASE("determinism: the same job twice in one process and once in another gives identical bits") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   const OdeThread ode_thread;
   const Model model = build_model(short_oblique_case());
   const JobKey job{42, 0, 0, 30.0, 5};
@@ -107,10 +104,7 @@ TEST_CASE("determinism: the same job twice in one process and once in another gi
 }
 
 TEST_CASE("determinism: two runs stepping in parallel threads give the serial bits") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   const Model model = build_model(short_oblique_case());
   const JobKey a{42, 0, 0, 30.0, 5}, b{42, 0, 0, 30.0, 6};
   std::vector<unsigned char> serial_a, serial_b, parallel_a, parallel_b;

@@ -260,10 +260,7 @@ TEST_CASE("speculative contact: a block flying at a tube lands on its surface, n
 }
 
 TEST_CASE("rigid fender in low waves: the resting contact is held every step, never lost and re-made") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   const OdeThread ode_thread;
   CaseInputs in = testing::irregular_landing_case(testing::rotated_sphere_prefix(), 0.5, 11.3, 0.0);
   in.simulation.duration_s = 300.0;

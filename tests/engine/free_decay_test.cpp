@@ -82,10 +82,7 @@ void check_decay(const std::array<bool, 6>& free, const Vector6d& dxi, Radiation
 }  // namespace
 
 TEST_CASE("free decay of the WAMIT sphere, heave only: period of the root of C - w^2 (M + A(w)) within 1%") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   Vector6d dxi = Vector6d::Zero();
   dxi[2] = 0.2;
   check_decay({false, false, true, false, false, false}, dxi, RadiationMethod::state_space);
@@ -93,10 +90,7 @@ TEST_CASE("free decay of the WAMIT sphere, heave only: period of the root of C -
 }
 
 TEST_CASE("free decay of the WAMIT sphere, heave, roll and pitch together, within 1%") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   Vector6d dxi = Vector6d::Zero();
   dxi[2] = 0.2;
   dxi[3] = 0.03;

@@ -13,10 +13,7 @@
 using namespace ctvsim::engine;
 
 TEST_CASE("locks in 600 s of waves from 45 deg: |sway| < 1 mm, |yaw| < 0.01 deg, reaction = lateral load within 0.1%") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   const OdeThread ode_thread;
   const CaseInputs in = testing::irregular_landing_case(testing::rotated_sphere_prefix(), 1.75, 11.3, 45.0);
   const Model model = build_model(in);

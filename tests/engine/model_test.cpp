@@ -10,10 +10,7 @@
 using namespace ctvsim::engine;
 
 TEST_CASE("model: components outside the database's headings or frequencies are refused with the matching advice") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   // The WAMIT sphere has one heading (BETA = 0): a long-crested sea from 60 deg, whose components
   // lie inside the database's periods (0.78 to 17.5 s), leaves it by heading only.
   CaseInputs oblique = testing::irregular_landing_case(testing::sphere_prefix(), 1.0, 11.3, 60.0);

@@ -50,10 +50,7 @@ TEST_CASE("radiation cache: one make per key, concurrent requests wait for it, a
 }
 
 TEST_CASE("radiation cache: two headings of one vessel share one fit and run the bits of uncached builds") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   const OdeThread ode_thread;
   CaseInputs in = testing::landing_case();
   in.vessel.hydro.prefix = testing::rotated_sphere_prefix();

@@ -38,10 +38,7 @@ std::complex<double> complex_amplitude(const std::vector<double>& t, const std::
 }  // namespace
 
 TEST_CASE("regular waves on the WAMIT sphere: heave and pitch RAO within 2% and 5 deg, state space and convolution") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   const OdeThread ode_thread;
   const std::array<bool, 6> free{false, false, true, false, true, false};
   const ctvsim::hydro::HydroDatabase db = ctvsim::hydro::read_wamit(testing::sphere_prefix(), {});

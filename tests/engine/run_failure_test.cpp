@@ -11,10 +11,7 @@
 using namespace ctvsim::engine;
 
 TEST_CASE("a blow-up fails the run with its reason and time, and does not throw") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   const OdeThread ode_thread;
   CaseInputs in = testing::sphere_case({false, false, true, false, false, false}, RadiationMethod::state_space);
   in.vessel.restoring.K33_N_m = -2e6;  // heave diverges like exp(1.9 t)

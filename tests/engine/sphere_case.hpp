@@ -14,7 +14,7 @@ namespace ctvsim::engine::testing {
 // Path prefix of the sphere's WAMIT files.
 inline std::string sphere_prefix() { return std::string(CTVSIM_VALIDATION_DIR) + "/wamit/Sphere/sphere"; }
 
-// True when the validation data is present (tests skip with a message otherwise).
+// True when the sphere's WAMIT files are in tests/data/wamit (a test that needs them fails without).
 inline bool sphere_available() { return std::filesystem::exists(sphere_prefix() + ".1"); }
 
 // Free-floating sphere in calm water: mass = rho V, radius of gyration 5 m about G, no landing.

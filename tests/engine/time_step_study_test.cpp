@@ -66,10 +66,7 @@ SetMeans run_set(double dt_s, int runs) {
 }  // namespace
 
 TEST_CASE("halving the default time step changes each criterion's 20-run mean by less than the stated amount") {
-  if (!testing::sphere_available()) {
-    MESSAGE("skipped: no validation data at " << testing::sphere_prefix());
-    return;
-  }
+  REQUIRE_MESSAGE(testing::sphere_available(), "missing: the WAMIT reference runs (tests/data/wamit)");
   const OdeThread ode_thread;
   const int runs = 20;
   const SetMeans coarse = run_set(0.02, runs), chosen = run_set(0.01, runs), fine = run_set(0.005, runs);

@@ -12,7 +12,7 @@
 
 namespace ctvsim::bem::test {
 
-// The WAMIT validation folder (shared/validation/wamit).
+// The WAMIT reference runs (tests/data/wamit).
 inline std::filesystem::path wamit_dir() { return std::filesystem::path(CTVSIM_VALIDATION_DIR) / "wamit"; }
 
 // True when the WAMIT validation runs are present.

@@ -1,4 +1,4 @@
-// Panel solver against WAMIT v7 runs of the same meshes (shared/validation/wamit): added mass and
+// Panel solver against WAMIT v7 runs of the same meshes (tests/data/wamit): added mass and
 // damping within 3% of each coefficient's largest magnitude over WAMIT's frequency range, excitation
 // within 3% in magnitude and 5 deg in phase where it exceeds 5% of its maximum, Haskind within 2%,
 // A and B symmetric within 1e-3, B positive semi-definite. A few periods per case (test time); the
@@ -117,26 +117,17 @@ void check_against_wamit(const std::string& folder, const std::string& stem, con
 // (1.5% off at 0.80 s, 3.9% at 0.65 s, 9.9% at 0.48 s; 5% with the panel size halved): checked
 // from 0.7 s up.
 TEST_CASE("truncated cylinder in 3 m depth vs WAMIT (finite depth, near the irregular frequencies, short waves)") {
-  if (!test::have_wamit()) {
-    MESSAGE("skipped: WAMIT validation folder absent");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_wamit(), "missing: the WAMIT reference runs (tests/data/wamit)");
   check_against_wamit("Cylinder", "cyl", {{"cyl.gdf", 0.0}}, 3.0, {4.0, 2.0, 1.0, 0.76, 0.48}, {}, 0.7);
 }
 
 TEST_CASE("hemisphere in 50 m depth vs WAMIT") {
-  if (!test::have_wamit()) {
-    MESSAGE("skipped: WAMIT validation folder absent");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_wamit(), "missing: the WAMIT reference runs (tests/data/wamit)");
   check_against_wamit("Sphere", "sphere", {{"sphere.gdf", -2.0}}, 50.0, {8.0, 4.0});
 }
 
 TEST_CASE("ellipsoid in infinite depth vs WAMIT") {
-  if (!test::have_wamit()) {
-    MESSAGE("skipped: WAMIT validation folder absent");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_wamit(), "missing: the WAMIT reference runs (tests/data/wamit)");
   check_against_wamit("Ellipsoid", "ellipsoid", {{"ellipsoid.gdf", 0.0}}, std::numeric_limits<double>::infinity(),
                       {6.0, 3.0});
 }
@@ -152,10 +143,7 @@ TEST_CASE("ellipsoid in infinite depth vs WAMIT") {
 // 118%, float surge 15% (the float's A_11, B_11 within 0.1%). Compared here: the float's heave,
 // roll and pitch (A, B within 0.8% and 1.1%, |X| 2.0%, Haskind, symmetry and B >= 0 of that block).
 TEST_CASE("RM3 float and spar (two bodies, infinite depth) vs WAMIT") {
-  if (!test::have_wamit()) {
-    MESSAGE("skipped: WAMIT validation folder absent");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_wamit(), "missing: the WAMIT reference runs (tests/data/wamit)");
   check_against_wamit("RM3", "rm3", {{"float.gdf", -0.72}, {"spar.gdf", -21.29}},
                       std::numeric_limits<double>::infinity(), {8.0}, {3, 4, 5});
 }

@@ -11,10 +11,7 @@
 namespace ctvsim::bem {
 
 TEST_CASE("gdf reader reads the WAMIT validation meshes") {
-  if (!test::have_wamit()) {
-    MESSAGE("skipped: WAMIT validation folder absent");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_wamit(), "missing: the WAMIT reference runs (tests/data/wamit)");
   struct Case {
     const char* folder;
     const char* file;

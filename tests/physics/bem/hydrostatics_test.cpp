@@ -44,10 +44,7 @@ TEST_CASE("hydrostatics of a polygonal cylinder equal the closed forms of the pr
 }
 
 TEST_CASE("hydrostatics of the WAMIT validation meshes match WAMIT's .out within 0.1%") {
-  if (!test::have_wamit()) {
-    MESSAGE("skipped: WAMIT validation folder absent");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_wamit(), "missing: the WAMIT reference runs (tests/data/wamit)");
   struct Case {
     const char* folder;
     const char* file;

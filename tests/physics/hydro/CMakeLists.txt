@@ -1,4 +1,4 @@
-# test_hydro: one file per source of physics/hydro (validation runs from ../shared/validation).
+# test_hydro: one file per source of physics/hydro (WAMIT reference runs from tests/data/wamit).
 ctvsim_add_doctest(test_hydro
   SOURCES
     wamit_reader_test.cpp

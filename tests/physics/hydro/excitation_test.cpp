@@ -173,10 +173,7 @@ TEST_CASE("excitation: frequencies outside the database and bodies without excit
 }
 
 TEST_CASE("hemisphere heave excitation tends to rho g pi R^2 in long waves") {
-  if (!test::have_validation_data()) {
-    MESSAGE("validation data absent (../shared/validation): skipped");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_validation_data(), "missing: the WAMIT reference runs (tests/data/wamit)");
   const BodyHydro s = select_body(read_wamit(test::validation_prefix("Sphere", "sphere")), 0);
   const Vector6cd x = excitation_coefficient(s, s.omega_rad_s.front(), 0.0);
   CHECK(std::abs(x(2)) == doctest::Approx(1025.0 * 9.81 * kPi * 25.0).epsilon(0.005));

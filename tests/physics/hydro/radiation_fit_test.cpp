@@ -48,10 +48,7 @@ TEST_CASE("the fitted A_inf of a single-mode model is the trapezoid-weighted mea
 }
 
 TEST_CASE("the fitted A_inf agrees with the file's PER = 0 rows (sphere, WAMIT)") {
-  if (!test::have_validation_data()) {
-    MESSAGE("validation data absent (../shared/validation): skipped");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_validation_data(), "missing: the WAMIT reference runs (tests/data/wamit)");
   const HydroDatabase db = read_wamit(test::validation_prefix("Sphere", "sphere"));
   const RadiationData data = radiation_data(db);
   RetardationOptions opt;

@@ -85,10 +85,7 @@ void check_database(const HydroDatabase& db, double passivity_floor) {
 }
 
 TEST_CASE("state space matches direct convolution within 1% RMS: sphere and RM3") {
-  if (!test::have_validation_data()) {
-    MESSAGE("validation data absent (../shared/validation): skipped");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_validation_data(), "missing: the WAMIT reference runs (tests/data/wamit)");
   // The sphere's database itself has a scaled B matrix eigenvalue of -0.020 at 8.4 rad/s (irregular
   // frequency): the fit must be no less passive. RM3's coupled 12 x 12 data reach -0.039 (1.28 rad/s)
   // and the per-pair fit -0.098: reported, not enforced (no passivity enforcement in the fit).

@@ -19,10 +19,7 @@ namespace ctvsim::hydro {
 namespace {
 
 TEST_CASE("hemisphere: heave RAO -> 1 in long waves, equals the one-DOF closed form, natural frequency is the root") {
-  if (!test::have_validation_data()) {
-    MESSAGE("validation data absent (../shared/validation): skipped");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_validation_data(), "missing: the WAMIT reference runs (tests/data/wamit)");
   const BodyHydro s = select_body(read_wamit(test::validation_prefix("Sphere", "sphere")), 0);
   const double mass = 1025.0 * s.geometry->volume_m3;
   RaoSystem sys;

@@ -95,10 +95,7 @@ std::pair<double, double> rebuild_errors(const HydroDatabase& db, const Retardat
 }
 
 TEST_CASE("B(w) and A(w) rebuilt from K within 2% (sphere, ellipsoid; B also for RM3)") {
-  if (!test::have_validation_data()) {
-    MESSAGE("validation data absent (../shared/validation): skipped");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_validation_data(), "missing: the WAMIT reference runs (tests/data/wamit)");
   RetardationOptions opt;
   opt.dt_s = 0.02;
   opt.memory_s = 60.0;

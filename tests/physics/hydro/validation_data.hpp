@@ -11,7 +11,7 @@ inline std::string validation_prefix(const std::string& run, const std::string& 
   return std::string(CTVSIM_VALIDATION_DIR) + "/wamit/" + run + "/" + stem;
 }
 
-// True when the validation folder is present (absent in a user's fresh clone: tests then skip).
+// True when the WAMIT reference runs are in tests/data/wamit (a test that needs them fails without).
 inline bool have_validation_data() {
   return std::filesystem::exists(std::string(CTVSIM_VALIDATION_DIR) + "/wamit/Sphere/sphere.1");
 }

@@ -70,10 +70,7 @@ void expect_error(const WamitTexts& texts, const std::string& file_line_text, co
 }
 
 TEST_CASE("all four validation runs read, with their grids, depths and bodies") {
-  if (!test::have_validation_data()) {
-    MESSAGE("validation data absent (../shared/validation): skipped");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_validation_data(), "missing: the WAMIT reference runs (tests/data/wamit)");
   struct Run {
     const char* folder;
     const char* stem;
@@ -109,10 +106,7 @@ TEST_CASE("all four validation runs read, with their grids, depths and bodies") 
 }
 
 TEST_CASE("RM3: 12 x 12 coupled matrices equal the file values times rho L^k, rho w L^k, rho g L^m") {
-  if (!test::have_validation_data()) {
-    MESSAGE("validation data absent (../shared/validation): skipped");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_validation_data(), "missing: the WAMIT reference runs (tests/data/wamit)");
   const std::string prefix = test::validation_prefix("RM3", "rm3");
   WamitReadOptions opt;
   opt.rho_kg_m3 = 1000.0;
@@ -157,10 +151,7 @@ TEST_CASE("RM3: 12 x 12 coupled matrices equal the file values times rho L^k, rh
 }
 
 TEST_CASE("hemisphere R = 5 m: Hulme's limits and the waterplane restoring") {
-  if (!test::have_validation_data()) {
-    MESSAGE("validation data absent (../shared/validation): skipped");
-    return;
-  }
+  REQUIRE_MESSAGE(test::have_validation_data(), "missing: the WAMIT reference runs (tests/data/wamit)");
   WamitReadOptions opt;
   opt.rho_kg_m3 = 1025.0;
   const HydroDatabase db = read_wamit(test::validation_prefix("Sphere", "sphere"), opt);
