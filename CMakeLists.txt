@@ -24,7 +24,7 @@ include(Dependencies)
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-# Layers, bottom to top (ARCHITECTURE.md): each links only the layers below it.
+# Layers, bottom to top (docs/design/ARCHITECTURE.md, "Layers"): each links only the layers below it.
 ctvsim_add_folder(physics)
 ctvsim_add_folder(engine)
 ctvsim_add_folder(scheduler)

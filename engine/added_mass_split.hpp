@@ -1,4 +1,5 @@
-// The infinite-frequency added mass with ODE's scalar body mass (ARCHITECTURE.md, ODE rules).
+// The infinite-frequency added mass with ODE's scalar body mass (docs/design/ARCHITECTURE.md,
+// "ODE rules").
 //
 // ODE carries a body mass m_ode (the same for the three translations) and a full 3 x 3 inertia
 // J_ode about G. The total M_tot = M + A_inf (6 x 6 about G) differs by DOF and couples

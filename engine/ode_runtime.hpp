@@ -1,5 +1,5 @@
-// ODE's process-wide and per-thread set-up (ARCHITECTURE.md, "Rules that keep parallel runs
-// correct"): the only global state the engine has, owned by main and by each worker thread.
+// ODE's process-wide and per-thread set-up (docs/design/ARCHITECTURE.md, "ODE rules"): the only
+// global state the engine has, owned by main and by each worker thread.
 #pragma once
 
 namespace ctvsim::engine {

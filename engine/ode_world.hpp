@@ -1,6 +1,7 @@
 // The ODE adapter: the only place that touches ODE. One run's world (own threading object), the
 // vessel body, the fender and tube geoms, the drift-free locks of the locked DOFs, the per-step
-// fender contacts, and the reactions read back by joint feedback (ARCHITECTURE.md, ODE rules).
+// fender contacts, and the reactions read back by joint feedback (docs/design/ARCHITECTURE.md,
+// "ODE rules").
 #pragma once
 
 #include <array>

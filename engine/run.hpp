@@ -1,5 +1,6 @@
 // One simulation run: a job of a Model, from static equilibrium through the wave ramp and the
-// analysed window, to its criteria (PHYSICS.md sections 3 to 5, ARCHITECTURE.md time step).
+// analysed window, to its criteria (docs/design/PHYSICS.md sections 3 to 5;
+// docs/design/ARCHITECTURE.md, "The time step").
 #pragma once
 
 #include "engine/model.hpp"

@@ -17,7 +17,7 @@ struct JobKey {
   std::uint64_t run_seed = 0;                                    // 0 .. runs_per_case - 1 in campaigns
 };
 
-// Per-run criteria (PHYSICS.md section 5) over the analysed window (ramp excluded).
+// Per-run criteria (docs/design/PHYSICS.md section 5) over the analysed window (ramp excluded).
 struct RunCriteria {
   double friction = 0.0;                                         // Gamma_f: slips > threshold per wave (fraction)
   double friction_carbon_trust = 0.0;                            // fraction of waves with contact motion > threshold

@@ -1,4 +1,5 @@
-// The signals of PHYSICS.md section 5 over a run's analysed window, in buffers sized once.
+// The signals of docs/design/PHYSICS.md section 5 over a run's analysed window, in buffers sized
+// once.
 #pragma once
 
 #include <vector>

@@ -1,6 +1,7 @@
 // The State of one run (MuJoCo's mjData): the ODE world, the run's wave realisation, the radiation
 // memory, the contact phases and the previous step's acceleration; and the time step in stage
-// order (ARCHITECTURE.md). engine::run drives it; validation tests drive it directly.
+// order (docs/design/ARCHITECTURE.md, "The time step"). engine::run drives it; validation tests
+// drive it directly.
 #pragma once
 
 #include <memory>

@@ -1,6 +1,6 @@
-// The static equilibrium every run starts from (PHYSICS.md section 3): thrust, the fender's normal
-// force on the tubes and the linear restoring in balance, pitch trim and the K35 coupling included,
-// with no waves and no friction (the fender lands, then the waves ramp in).
+// The static equilibrium every run starts from (docs/design/PHYSICS.md section 3): thrust, the
+// fender's normal force on the tubes and the linear restoring in balance, pitch trim and the K35
+// coupling included, with no waves and no friction (the fender lands, then the waves ramp in).
 #pragma once
 
 #include <array>

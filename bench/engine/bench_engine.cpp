@@ -1,10 +1,11 @@
 // One 630 s record (30 s ramp + 600 s) of a vessel on the landing at the default time step, with
-// the breakdown of ARCHITECTURE.md's step (set-up and wave synthesis, hydro forces, contact + ODE
-// step, recording, criteria), the bare ODE step loop (the run's own body, locks and contacts, held
-// on the landing by thrust and the linear restoring, no waves, radiation or damping: the floor) and the peak memory. Vessel: the first sea state of CAMPAIGN.json at heading 0 when given
-// (the paper's CTV: bench_engine campaigns/paper-hs175.json), else the WAMIT sphere with the
-// paper's restoring and thrust (tests/engine/landing_case.hpp) in Hs 1.0 m, Tp 11.3 s, cos-10
-// spreading on 21 directions from 30 deg.
+// the breakdown of the time step of docs/design/ARCHITECTURE.md (set-up and wave synthesis, hydro
+// forces, contact + ODE step, recording, criteria), the bare ODE step loop (the run's own body,
+// locks and contacts, held on the landing by thrust and the linear restoring, no waves, radiation
+// or damping: the floor) and the peak memory. Vessel: the first sea state of CAMPAIGN.json at
+// heading 0 when given (the paper's CTV: bench_engine campaigns/paper-hs175.json), else the WAMIT
+// sphere with the paper's restoring and thrust (tests/engine/landing_case.hpp) in Hs 1.0 m,
+// Tp 11.3 s, cos-10 spreading on 21 directions from 30 deg.
 // Every figure is the best of five: CPU time of this thread (CLOCK_THREAD_CPUTIME_ID, meaningful on
 // a loaded machine) and wall time (steady clock, an upper bound when other jobs share the cores).
 // bench_engine CAMPAIGN.json --runs N only runs engine::run N times (for perf record);

@@ -1,4 +1,5 @@
-# engine/criteria: the per-run criteria of PHYSICS.md section 5, pure functions over recorded signals.
+# engine/criteria: the per-run criteria of docs/design/PHYSICS.md section 5, pure functions over
+# recorded signals.
 add_library(ctvsim_criteria STATIC
   window_checks.cpp
   signal_statistics.cpp

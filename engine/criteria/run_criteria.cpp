@@ -1,4 +1,4 @@
-// The per-run criteria of PHYSICS.md section 5.
+// The per-run criteria of docs/design/PHYSICS.md section 5.
 #include "engine/criteria/run_criteria.hpp"
 
 #include <algorithm>

@@ -1,4 +1,5 @@
-// The per-run criteria of PHYSICS.md section 5 from the signals recorded over the analysed window.
+// The per-run criteria of docs/design/PHYSICS.md section 5 from the signals recorded over the
+// analysed window.
 #pragma once
 
 #include <span>

@@ -1,4 +1,4 @@
-// Slip events of the fender on the landing (PHYSICS.md section 5).
+// Slip events of the fender on the landing (docs/design/PHYSICS.md section 5).
 #pragma once
 
 #include <cstddef>

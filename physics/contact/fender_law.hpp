@@ -1,5 +1,6 @@
-// Normal force laws of the fender on a landing tube (PHYSICS.md section 4): "rigid" (no restitution,
-// near-zero compliance, the paper's model) and "compliant" (force-deflection curve plus damping).
+// Normal force laws of the fender on a landing tube (docs/design/PHYSICS.md section 4): "rigid" (no
+// restitution, near-zero compliance, the paper's model) and "compliant" (force-deflection curve
+// plus damping).
 #pragma once
 
 #include <utility>

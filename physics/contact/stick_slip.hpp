@@ -1,5 +1,5 @@
-// Static and dynamic Coulomb friction of the fender as a whole (PHYSICS.md section 4): its phase,
-// the coefficient each phase uses, and how the phase follows from what a time step did.
+// Static and dynamic Coulomb friction of the fender as a whole (docs/design/PHYSICS.md section 4):
+// its phase, the coefficient each phase uses, and how the phase follows from what a time step did.
 #pragma once
 
 namespace ctvsim::contact {

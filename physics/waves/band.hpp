@@ -1,6 +1,6 @@
 #pragma once
-// Frequency and direction bands from an energy fraction (the paper's 0.01 % rule, PHYSICS.md section 2):
-// never from absolute thresholds with units.
+// Frequency and direction bands from an energy fraction (the paper's 0.01 % rule,
+// docs/design/PHYSICS.md section 2): never from absolute thresholds with units.
 
 #include "physics/waves/spectrum.hpp"
 #include "physics/waves/spreading.hpp"

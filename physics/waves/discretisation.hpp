@@ -1,6 +1,7 @@
 #pragma once
-// From a sea state to deterministic wave components on a regular grid (PHYSICS.md section 2), once
-// per case; realise() (realisation.hpp) then draws one run's phases and optional Rayleigh amplitudes.
+// From a sea state to deterministic wave components on a regular grid (docs/design/PHYSICS.md
+// section 2), once per case; realise() (realisation.hpp) then draws one run's phases and optional
+// Rayleigh amplitudes.
 //
 // Frequencies: harmonics w_m = m dw of the record's FFT period (dw = 2 pi / T_fft <= 2 pi / T_record),
 // from the cell holding the band's lower edge to the cell holding its upper edge; each w_m stands for

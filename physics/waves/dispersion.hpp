@@ -1,5 +1,5 @@
 #pragma once
-// Linear finite-depth dispersion relation w^2 = g k tanh(k h) (PHYSICS.md section 2).
+// Linear finite-depth dispersion relation w^2 = g k tanh(k h) (docs/design/PHYSICS.md section 2).
 
 #include <limits>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The one place where the campaign's wave heading meets the database's propagation angle
-// (PHYSICS.md section 1). Heading: direction the waves come FROM relative to the bow, degrees,
-// 0 = head seas, 90 = beam seas from starboard, 180 = following seas. Propagation angle: WAMIT
+// (docs/design/PHYSICS.md section 1). Heading: direction the waves come FROM relative to the bow,
+// degrees, 0 = head seas, 90 = beam seas from starboard, 180 = following seas. Propagation angle: WAMIT
 // BETA, direction of travel in the vessel/world frame, 0 = toward +x, radians, BETA = 180 deg - heading.
 
 namespace ctvsim::waves {

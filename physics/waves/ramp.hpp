@@ -1,5 +1,5 @@
 #pragma once
-// Half-cosine start-up ramp that multiplies all wave loads (PHYSICS.md section 2).
+// Half-cosine start-up ramp that multiplies all wave loads (docs/design/PHYSICS.md section 2).
 
 #include <Eigen/Core>
 

@@ -1,6 +1,6 @@
 #pragma once
 // The resolved sea-state input of one case and the discretisation settings (campaign `sea_states`
-// entry, heading and `waves` block, INTERFACE.md), in SI units with the unit in each name.
+// entry, heading and `waves` block, docs/campaign.md), in SI units with the unit in each name.
 
 #include <limits>
 

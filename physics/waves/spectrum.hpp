@@ -1,5 +1,6 @@
 #pragma once
-// JONSWAP wave spectrum S(omega) for (Hs, Tp, gamma); Pierson-Moskowitz is gamma = 1 (PHYSICS.md section 2).
+// JONSWAP wave spectrum S(omega) for (Hs, Tp, gamma); Pierson-Moskowitz is gamma = 1
+// (docs/design/PHYSICS.md section 2).
 //
 // S(w) = A_gamma (5/16) Hs^2 wp^4 w^-5 exp(-5/4 (wp/w)^4) gamma^r(w),
 // r(w) = exp(-(w - wp)^2 / (2 sigma^2 wp^2)), sigma = 0.07 for w <= wp and 0.09 above, wp = 2 pi / Tp.

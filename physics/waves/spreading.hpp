@@ -1,7 +1,8 @@
 #pragma once
 // Directional spreading D(theta) = c_s cos^{2s}(theta / 2) on [-pi, pi], theta relative to the mean
-// direction, with the exact normalisation c_s = Gamma(s + 1) / (2 sqrt(pi) Gamma(s + 1/2)) so that D
-// integrates to 1 (PHYSICS.md section 2). Long-crested seas are the limit s -> infinity: one direction.
+// direction, with the exact normalisation c_s = Gamma(s + 1) / (2 sqrt(pi) Gamma(s + 1/2)) so that
+// D integrates to 1 (docs/design/PHYSICS.md section 2). Long-crested seas are the limit
+// s -> infinity: one direction.
 
 namespace ctvsim::waves {
 

@@ -1,5 +1,6 @@
 #pragma once
-// Time series of linear wave signals for a whole run (PHYSICS.md section 2, ARCHITECTURE.md step 1).
+// Time series of linear wave signals for a whole run (docs/design/PHYSICS.md section 2;
+// docs/design/ARCHITECTURE.md, "The time step", stage 1).
 //
 // A linear signal s is given by complex transfer coefficients H_s(i, j) per metre of wave amplitude
 // (WAMIT convention): s(t) = Re{ sum_ij H_s(i, j) a_ij e^{i (w_i t + phi_ij)} }. The synthesiser first
@@ -81,7 +82,8 @@ class WaveSynthesiser {
 // component at every sample of `components.grid` (n_samples x n_signals). O(n_t n_freq n_dir): tests only.
 Eigen::MatrixXd synthesise_direct_sum(const WaveComponents& components, std::span<const Eigen::MatrixXcd> transfers);
 
-// Reference: incident elevation (m) at (x_W_m, y_W_m) and t_s from the cosine sum of PHYSICS.md section 2.
+// Reference: incident elevation (m) at (x_W_m, y_W_m) and t_s from the cosine sum of
+// docs/design/PHYSICS.md section 2.
 double elevation_direct(const WaveComponents& components, double x_W_m, double y_W_m, double t_s);
 
 }  // namespace ctvsim::waves

@@ -1,7 +1,7 @@
 #pragma once
 // The wave components of one run: what the synthesiser and the engine consume.
 //
-// Incident elevation at a point p of the world frame W (PHYSICS.md section 2):
+// Incident elevation at a point p of the world frame W (docs/design/PHYSICS.md section 2):
 //   eta(p, t) = sum_ij a_ij cos(w_i t - k_i (p_x cos b_j + p_y sin b_j) + phi_ij)
 //             = Re{ sum_ij a_ij e^{i phi_ij} e^{-i k_i (p_x cos b_j + p_y sin b_j)} e^{i w_i t} },
 // the WAMIT convention (Re{X e^{+i w t}}, phase relative to the incident elevation at the origin).

@@ -28,8 +28,8 @@ struct TestRun {
   const std::atomic<int>* interrupt = nullptr;
 };
 
-// Runs REQUEST and returns the exit code of INTERFACE.md: 0 done, 1 some runs failed, 2 bad input
-// (message on stderr, nothing written), 130 interrupted.
+// Runs REQUEST and returns the exit code of docs/design/INTERFACE.md, "Exit codes": 0 done, 1 some
+// runs failed, 2 bad input (message on stderr, nothing written), 130 interrupted.
 int run_test_campaign(const TestRun& request);
 
 }  // namespace ctvsim::scheduler::testing

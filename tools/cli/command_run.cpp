@@ -1,6 +1,7 @@
 // `ctvsim run`: runs every job of a campaign (or of one shard of it) not yet in its database.
 // Wiring: campaign reader -> store (fingerprint check, resume set) -> scheduler pipeline with the
-// engine job -> the store's writer thread. Exit codes of INTERFACE.md.
+// engine job -> the store's writer thread. Exit codes:
+// docs/design/INTERFACE.md, "Exit codes".
 #include <cinttypes>
 #include <cstdio>
 #include <optional>

@@ -1,5 +1,6 @@
 // `ctvsim simulate`: one run of a campaign's case: criteria as JSON on stdout, the analysed
-// window's time series to a CSV file, its slip events to a figure (INTERFACE.md, docs/results.md).
+// window's time series to a CSV file, its slip events to a figure (docs/design/INTERFACE.md,
+// docs/results.md).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>

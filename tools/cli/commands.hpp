@@ -5,7 +5,7 @@
 
 namespace ctvsim::cli {
 
-// Exit codes of INTERFACE.md.
+// Exit codes (docs/design/INTERFACE.md, "Exit codes").
 inline constexpr int kExitDone = 0;
 inline constexpr int kExitRunsFailed = 1;
 inline constexpr int kExitBadInput = 2;

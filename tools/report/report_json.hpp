@@ -1,4 +1,5 @@
-// `ctvsim report --format json`: the statistics as INTERFACE.md shows them (fractions, not percent).
+// `ctvsim report --format json`: the statistics as docs/design/INTERFACE.md shows them (fractions,
+// not percent).
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// Statistics of one criterion over the runs of one case (PHYSICS.md section 6).
+// Statistics of one criterion over the runs of one case (docs/design/PHYSICS.md section 6).
 #pragma once
 
 #include <span>

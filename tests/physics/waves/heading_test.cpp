@@ -1,5 +1,5 @@
-// Tests of physics/waves/heading.cpp. Reference: PHYSICS.md section 1 (heading = coming-from relative
-// to the bow, WAMIT BETA = direction of travel, BETA = 180 deg - heading).
+// Tests of physics/waves/heading.cpp. Reference: docs/design/PHYSICS.md section 1 (heading =
+// coming-from relative to the bow, WAMIT BETA = direction of travel, BETA = 180 deg - heading).
 #include "physics/waves/heading.hpp"
 
 #include <doctest/doctest.h>

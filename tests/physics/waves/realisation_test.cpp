@@ -1,6 +1,7 @@
 // Tests of physics/waves/realisation.cpp: determinism of the keyed phases and the statistics of the
-// synthesised elevation. References: ensemble variance = m0 within its sampling error (PHYSICS.md
-// section 7; bounds derived in each case), and a Welch (1967) spectral estimate against S(w).
+// synthesised elevation. References: ensemble variance = m0 within its sampling error
+// (docs/design/PHYSICS.md section 7; bounds derived in each case), and a Welch (1967) spectral
+// estimate against S(w).
 #include "physics/waves/realisation.hpp"
 
 #include <doctest/doctest.h>

@@ -1,5 +1,5 @@
-// Tests of physics/waves/record_grid.cpp. Reference: the definitions of PHYSICS.md section 2
-// (dw <= 2 pi / T_record) and exact integer arithmetic.
+// Tests of physics/waves/record_grid.cpp. Reference: the definitions of docs/design/PHYSICS.md
+// section 2 (dw <= 2 pi / T_record) and exact integer arithmetic.
 #include "physics/waves/record_grid.hpp"
 
 #include <doctest/doctest.h>

@@ -1,7 +1,7 @@
 // Tests of physics/waves/synthesis.cpp.
 // Reference: the direct sum over every component (synthesise_direct_sum, and the cosine form of
-// PHYSICS.md section 2 in elevation_direct); the FFT synthesis must equal it within 1e-9 of the
-// signal's standard deviation at every sample.
+// docs/design/PHYSICS.md section 2 in elevation_direct); the FFT synthesis must equal it within
+// 1e-9 of the signal's standard deviation at every sample.
 #include "physics/waves/synthesis.hpp"
 
 #include <doctest/doctest.h>
@@ -66,7 +66,7 @@ TEST_CASE("synthesis: FFT equals the direct sum within 1e-9 std at every sample,
     MESSAGE("signal " << s << ": max |FFT - direct| = " << max_error_in_std(series, direct, s) << " std");
     CHECK(max_error_in_std(series, direct, s) < 1e-9);
   }
-  // Elevation against the cosine form written out in PHYSICS.md.
+  // Elevation against the cosine form written out in docs/design/PHYSICS.md section 2.
   Eigen::MatrixXd cosine_form(grid.n_samples, 2);
   for (Eigen::Index k = 0; k < grid.n_samples; ++k) {
     const double t = static_cast<double>(k) * grid.dt_s;

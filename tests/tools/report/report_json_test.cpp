@@ -1,4 +1,5 @@
-// Tests of tools/report/report_json: the INTERFACE.md layout, fractions, nulls.
+// Tests of tools/report/report_json: the layout of docs/design/INTERFACE.md, "`ctvsim report --format
+// json`", fractions, nulls.
 #include "tools/report/report_json.hpp"
 
 #include <doctest/doctest.h>
