@@ -8,6 +8,20 @@
 
 namespace ctvsim::contact {
 
+std::string force_deflection_point_problem(const std::optional<std::pair<double, double>>& previous,
+                                           double deflection_m, double force_N) {
+  if (!std::isfinite(deflection_m) || !std::isfinite(force_N) || deflection_m < 0.0 || force_N < 0.0) {
+    return "allowed: finite deflection >= 0 and force >= 0";
+  }
+  if (!previous && deflection_m == 0.0) {
+    return force_N == 0.0 ? std::string() : "the curve must carry no force at zero deflection";
+  }
+  const auto [previous_deflection_m, previous_force_N] = previous.value_or(std::pair<double, double>{0.0, 0.0});
+  if (!(deflection_m > previous_deflection_m)) return "deflections must increase strictly";
+  if (!(force_N > previous_force_N)) return "forces must increase strictly (a flat curve holds no position)";
+  return {};
+}
+
 CompliantFender::CompliantFender(std::vector<std::pair<double, double>> force_deflection_m_N,
                                  double damping_N_s_m)
     : damping_N_s_m_(damping_N_s_m) {
@@ -19,25 +33,18 @@ CompliantFender::CompliantFender(std::vector<std::pair<double, double>> force_de
     throw std::invalid_argument("compliant fender: damping_N_s_m = " + std::to_string(damping_N_s_m) +
                                 "; allowed: a finite value >= 0");
   }
-  if (force_deflection_m_N.front().first > 0.0) {
-    deflection_m_.push_back(0.0);
-    force_N_.push_back(0.0);
-  }
   for (std::size_t i = 0; i < force_deflection_m_N.size(); ++i) {
     const auto [d, f] = force_deflection_m_N[i];
-    const std::string where = "compliant fender: force_deflection_m_N[" + std::to_string(i) + "] = (" +
-                              std::to_string(d) + ", " + std::to_string(f) + ")";
-    if (!std::isfinite(d) || !std::isfinite(f) || d < 0.0 || f < 0.0) {
-      throw std::invalid_argument(where + "; allowed: finite deflection >= 0 and force >= 0");
+    const std::optional<std::pair<double, double>> previous =
+        i == 0 ? std::nullopt : std::optional<std::pair<double, double>>(force_deflection_m_N[i - 1]);
+    const std::string problem = force_deflection_point_problem(previous, d, f);
+    if (!problem.empty()) {
+      throw std::invalid_argument("compliant fender: force_deflection_m_N[" + std::to_string(i) + "] = (" +
+                                  std::to_string(d) + ", " + std::to_string(f) + "); " + problem);
     }
-    if (!deflection_m_.empty() && !(d > deflection_m_.back())) {
-      throw std::invalid_argument(where + "; deflections must increase strictly");
-    }
-    if (!force_N_.empty() && !(f > force_N_.back())) {
-      throw std::invalid_argument(where + "; forces must increase strictly");
-    }
-    if (deflection_m_.empty() && f != 0.0) {
-      throw std::invalid_argument(where + "; the curve must carry no force at zero deflection");
+    if (i == 0 && d > 0.0) {
+      deflection_m_.push_back(0.0);
+      force_N_.push_back(0.0);
     }
     deflection_m_.push_back(d);
     force_N_.push_back(f);

@@ -2,10 +2,19 @@
 // near-zero compliance, the paper's model) and "compliant" (force-deflection curve plus damping).
 #pragma once
 
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace ctvsim::contact {
+
+// Why the curve point (DEFLECTION_M, FORCE_N) may not follow PREVIOUS, the point before it (nullopt
+// for the first point, which then follows the implied (0, 0) unless it is at zero deflection); empty
+// when it may. Points must be finite and >= 0, both coordinates strictly increasing, no force at zero
+// deflection. The one definition of a valid curve: CompliantFender and the campaign reader use it.
+std::string force_deflection_point_problem(const std::optional<std::pair<double, double>>& previous,
+                                           double deflection_m, double force_N);
 
 // A compliant fender: static force-deflection curve and a linear normal damping.
 class CompliantFender {

@@ -26,6 +26,14 @@ Matrix6d restoring_matrix(const std::optional<Matrix6d>& c_db, const RestoringOv
   return c;
 }
 
+std::vector<int> unrestored_free_dofs(const Matrix6d& c, const DofMask& free) {
+  std::vector<int> dofs;
+  for (const int d : {2, 3, 4}) {
+    if (free[static_cast<std::size_t>(d)] && !(c(d, d) > 0.0)) dofs.push_back(d);
+  }
+  return dofs;
+}
+
 Vector6d restoring_force(const Matrix6d& c, const Vector6d& x_from_eq) { return -c * x_from_eq; }
 
 }  // namespace ctvsim::hydro

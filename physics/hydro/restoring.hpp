@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "physics/hydro/dof.hpp"
 
@@ -20,6 +21,11 @@ struct RestoringOverrides {
 // C of the database C_DB (zero when absent) with OVERRIDES applied.
 // @throws std::invalid_argument for a non-finite override.
 Matrix6d restoring_matrix(const std::optional<Matrix6d>& c_db, const RestoringOverrides& overrides);
+
+// The DOFs (0-based: 2 heave, 3 roll, 4 pitch) that FREE marks free but C holds without restoring,
+// C(d, d) <= 0: nothing brings such a DOF back, and its motion drifts or diverges. The campaign
+// reader refuses such a vessel; the engine builds it (a deliberate blow-up fails only its runs).
+std::vector<int> unrestored_free_dofs(const Matrix6d& c, const DofMask& free);
 
 // Restoring force -C x for the displacement X_FROM_EQ from static equilibrium (m, rad), N and N m.
 Vector6d restoring_force(const Matrix6d& c, const Vector6d& x_from_eq);

@@ -47,10 +47,27 @@ Eigen::MatrixXd transform(const RetardationFunctions& k, double omega, Weights w
 
 }  // namespace
 
+double retardation_samples(const RetardationOptions& options) {
+  return std::floor(options.memory_s / options.dt_s + 1e-9) + 1.0;
+}
+
+double retardation_memory_bytes(const RetardationOptions& options, int n_modes, std::size_t n_frequencies) {
+  const double tail_nodes = options.tail_extent > 1.0 ? static_cast<double>(options.tail_nodes) : 0.0;
+  const double nodes = static_cast<double>(n_frequencies) + 1.0 + tail_nodes;
+  const double pairs = static_cast<double>(n_modes) * static_cast<double>(n_modes);
+  return static_cast<double>(sizeof(double)) * retardation_samples(options) * (nodes + pairs);
+}
+
 RetardationFunctions retardation_functions(const RadiationData& data, const RetardationOptions& options) {
   if (!(options.dt_s > 0.0) || !(options.memory_s >= 2.0 * options.dt_s) || !std::isfinite(options.memory_s)) {
     throw std::invalid_argument("retardation: need dt > 0 and memory >= 2 dt, got dt = " + std::to_string(options.dt_s) +
                                 " s, memory = " + std::to_string(options.memory_s) + " s");
+  }
+  const double sample_count = retardation_samples(options);
+  if (!(sample_count <= static_cast<double>(kMaxRetardationSamples))) {
+    throw std::invalid_argument("retardation: memory / dt = " + std::to_string(options.memory_s) + " s / " +
+                                std::to_string(options.dt_s) + " s asks for " + std::to_string(sample_count) +
+                                " samples; allowed: at most " + std::to_string(kMaxRetardationSamples));
   }
   if (!(options.taper_fraction >= 0.0 && options.taper_fraction <= 1.0)) {
     throw std::invalid_argument("retardation: taper fraction must be in [0, 1], got " +
@@ -87,7 +104,7 @@ RetardationFunctions retardation_functions(const RadiationData& data, const Reta
   out.dt_s = options.dt_s;
   out.n_modes = n;
   out.taper_fraction = options.taper_fraction;
-  const int n_samples = static_cast<int>(std::floor(options.memory_s / options.dt_s + 1e-9)) + 1;
+  const int n_samples = static_cast<int>(sample_count);
   out.memory_s = (n_samples - 1) * options.dt_s;
   Eigen::MatrixXd w(n_samples, static_cast<Eigen::Index>(nodes.size()));
   Eigen::VectorXd row(static_cast<Eigen::Index>(nodes.size()));

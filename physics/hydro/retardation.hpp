@@ -15,6 +15,8 @@
 // The decay check compares max|K| over the tapered part (before the window) with max|K|.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -50,8 +52,22 @@ struct RetardationFunctions {
   double at(int k, int i, int j) const { return values(k, i * n_modes + j); }
 };
 
+// Most samples of K a request may ask for (memory_s / dt_s + 1): every sample index stays an int.
+inline constexpr std::int64_t kMaxRetardationSamples = 100'000'000;
+
+// The number of samples floor(memory / dt + 1e-9) + 1 that OPTIONS ask for, in double: finite for any
+// positive finite dt and memory, never overflowing (retardation_functions refuses more than
+// kMaxRetardationSamples).
+double retardation_samples(const RetardationOptions& options);
+
+// The bytes retardation_functions holds at its peak for N_MODES modes and N_FREQUENCIES database
+// frequencies: the cosine weights (samples x (N_FREQUENCIES + 1 + tail nodes)) and the kernels
+// (samples x N_MODES^2), 8 bytes each; in double, so any request has an answer.
+double retardation_memory_bytes(const RetardationOptions& options, int n_modes, std::size_t n_frequencies);
+
 // Samples K(t) of DATA with OPTIONS.
-// @throws std::invalid_argument for dt <= 0, memory < 2 dt, taper fraction outside [0, 1] or no data.
+// @throws std::invalid_argument for dt <= 0, memory < 2 dt, more than kMaxRetardationSamples
+// samples, taper fraction outside [0, 1] or no data.
 RetardationFunctions retardation_functions(const RadiationData& data, const RetardationOptions& options);
 
 // The pairs (i, j) whose K_ij is significant: max|K_ij| > THRESHOLD sqrt(max|K_ii| max|K_jj|),

@@ -1,14 +1,17 @@
 #include "physics/waves/band.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace ctvsim::waves {
 
 void check_energy_cut(double energy_cut) {
-  if (!(energy_cut > 0.0 && energy_cut <= 0.1)) {
-    throw std::invalid_argument("energy_cut = " + std::to_string(energy_cut) + " is outside (0, 0.1]");
+  if (!(energy_cut >= kMinEnergyCut && energy_cut <= kMaxEnergyCut)) {
+    std::ostringstream message;
+    message << "energy_cut = " << energy_cut << " is outside [" << kMinEnergyCut << ", " << kMaxEnergyCut << "]";
+    throw std::invalid_argument(message.str());
   }
 }
 

@@ -49,11 +49,13 @@ void validate(const SeaState& sea_state) {
   }
 }
 
+bool is_valid_direction_count(int n) { return n >= 1 && n <= kMaxDirections && n % 2 == 1; }
+
 void validate(const WaveSettings& settings) {
   check_energy_cut(settings.energy_cut);
-  if (settings.n_directions < 1 || settings.n_directions > 361 || settings.n_directions % 2 == 0) {
+  if (!is_valid_direction_count(settings.n_directions)) {
     throw std::invalid_argument("waves n_directions = " + std::to_string(settings.n_directions) +
-                                " must be odd and in [1, 361]");
+                                " must be odd and in [1, " + std::to_string(kMaxDirections) + "]");
   }
 }
 

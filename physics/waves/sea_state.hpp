@@ -24,6 +24,9 @@ struct SeaState {
   double heading_deg = 0.0;  // mean coming-from heading relative to the bow (deg), 0 = head seas
 };
 
+// Most directions a short-crested sea is discretised on (one per degree of the whole circle).
+inline constexpr int kMaxDirections = 361;
+
 // How a sea state is turned into components (campaign `waves` block).
 struct WaveSettings {
   double energy_cut = 1e-4;       // fraction of m0 (and of the spreading) left out of the bands (-)
@@ -38,7 +41,11 @@ bool is_long_crested(const SeaState& sea_state);
 // @throws std::invalid_argument on the first invalid field.
 void validate(const SeaState& sea_state);
 
-// Checks energy_cut in (0, 0.1] and n_directions odd in [1, 361].
+// Whether N is an allowed number of directions: odd (the mean direction is one of them) and in
+// [1, kMaxDirections].
+bool is_valid_direction_count(int n);
+
+// Checks energy_cut in [kMinEnergyCut, kMaxEnergyCut] and n_directions (is_valid_direction_count).
 // @throws std::invalid_argument on the first invalid field.
 void validate(const WaveSettings& settings);
 

@@ -40,6 +40,23 @@ TEST_CASE("compliant fender: bad curves are refused with the point named") {
   CHECK_THROWS_WITH_AS(CompliantFender({{0.1, 10.0}}, -1.0), doctest::Contains("damping"),
                        std::invalid_argument);
   CHECK_THROWS_AS(CompliantFender({{0.0, 0.0}}, 0.0), std::invalid_argument);
+  // A flat curve holds no position.
+  CHECK_THROWS_WITH_AS(CompliantFender({{0.0, 0.0}, {0.05, 4e4}, {0.1, 4e4}}, 0.0),
+                       doctest::Contains("force_deflection_m_N[2]"), std::invalid_argument);
+}
+
+TEST_CASE("compliant fender: force_deflection_point_problem is the rule the constructor applies") {
+  using ctvsim::contact::force_deflection_point_problem;
+  CHECK(force_deflection_point_problem(std::nullopt, 0.0, 0.0).empty());
+  CHECK(force_deflection_point_problem(std::nullopt, 0.05, 4e4).empty());
+  CHECK(force_deflection_point_problem(std::nullopt, 0.05, 0.0).find("forces must increase") != std::string::npos);
+  CHECK(force_deflection_point_problem(std::nullopt, 0.0, 1.0).find("no force at zero") != std::string::npos);
+  CHECK(force_deflection_point_problem(std::pair{0.05, 4e4}, 0.1, 4e4).find("forces must increase") !=
+        std::string::npos);
+  CHECK(force_deflection_point_problem(std::pair{0.05, 4e4}, 0.05, 5e4).find("deflections must increase") !=
+        std::string::npos);
+  CHECK(force_deflection_point_problem(std::pair{0.05, 4e4}, -1.0, 5e4).find(">= 0") != std::string::npos);
+  CHECK(force_deflection_point_problem(std::pair{0.05, 4e4}, 0.1, 5e4).empty());
 }
 
 TEST_CASE("spring-damper softness reproduces the implicit spring-damper step") {

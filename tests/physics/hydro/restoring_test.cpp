@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <limits>
+#include <vector>
 
 namespace ctvsim::hydro {
 namespace {
@@ -33,6 +34,18 @@ TEST_CASE("restoring: overrides replace K33, K44, K55 and both K35 and K53; othe
   RestoringOverrides bad;
   bad.k44_Nm_rad = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS_AS(restoring_matrix(c, bad), std::invalid_argument);
+}
+
+TEST_CASE("unrestored_free_dofs names the free heave, roll and pitch whose restoring is not positive") {
+  Matrix6d c = Matrix6d::Zero();
+  c(2, 2) = 3.2e5;
+  c(3, 3) = 0.0;   // a missing .hst line reads as zero
+  c(4, 4) = -1.0;  // unstable
+  const DofMask all{true, true, true, true, true, true};
+  CHECK(unrestored_free_dofs(c, all) == std::vector<int>{3, 4});
+  CHECK(unrestored_free_dofs(c, {true, false, true, false, false, false}).empty());  // surge needs none
+  c(3, 3) = std::numeric_limits<double>::quiet_NaN();
+  CHECK(unrestored_free_dofs(c, {false, false, false, true, false, false}) == std::vector<int>{3});
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <utility>
 
 #include "physics/hydro/wamit_reader.hpp"
 #include "tests/physics/hydro/validation_data.hpp"
@@ -117,4 +119,43 @@ TEST_CASE("B(w) and A(w) rebuilt from K within 2% (sphere, ellipsoid; B also for
 }
 
 }  // namespace
+TEST_CASE("an out-of-range sample request throws invalid_argument instead of overflowing") {
+  const RadiationData d = plateau(1.0, 0.5, 2.0, 10);
+  // memory / dt beyond int: 30 s / 1e-8 s (3e9 samples) and 1e9 s / 0.01 s (1e11).
+  for (const auto& [dt_s, memory_s] : {std::pair{1e-8, 30.0}, std::pair{0.01, 1e9}, std::pair{1e-300, 1e300}}) {
+    RetardationOptions o;
+    o.dt_s = dt_s;
+    o.memory_s = memory_s;
+    INFO("dt = " << dt_s << " s, memory = " << memory_s << " s");
+    CHECK_THROWS_WITH_AS(retardation_functions(d, o), doctest::Contains("allowed: at most 100000000"),
+                         std::invalid_argument);
+  }
+  RetardationOptions o;
+  o.memory_s = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(retardation_functions(d, o), std::invalid_argument);
+  o.memory_s = 0.015;
+  CHECK_THROWS_AS(retardation_functions(d, o), std::invalid_argument);
+  o.memory_s = 30.0;
+  o.dt_s = 0.0;
+  CHECK_THROWS_AS(retardation_functions(d, o), std::invalid_argument);
+}
+
+TEST_CASE("retardation_memory_bytes counts the weights and the kernels, finite for any request") {
+  RetardationOptions o;
+  o.dt_s = 0.01;
+  o.memory_s = 30.0;
+  CHECK(retardation_samples(o) == 3001.0);
+  // 3001 samples x (50 frequencies + w = 0 + 40 tail nodes + 36 pairs) x 8 bytes.
+  CHECK(retardation_memory_bytes(o, 6, 50) == 3001.0 * 127.0 * 8.0);
+  o.tail_extent = 1.0;  // no tail
+  CHECK(retardation_memory_bytes(o, 6, 50) == 3001.0 * 87.0 * 8.0);
+  o.dt_s = 1e-8;
+  CHECK(std::isfinite(retardation_memory_bytes(o, 6, 50)));
+  CHECK(retardation_memory_bytes(o, 6, 50) > 1e12);
+  // Within the bound the function's sample count is the same.
+  o.dt_s = 0.01;
+  o.tail_extent = 4.0;
+  CHECK(retardation_functions(plateau(1.0, 0.5, 2.0, 10), o).n_samples() == 3001);
+}
+
 }  // namespace ctvsim::hydro

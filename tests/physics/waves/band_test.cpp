@@ -45,9 +45,14 @@ TEST_CASE("band: the direction band keeps 1 - energy_cut of the spreading (Simps
   }
 }
 
-TEST_CASE("band: energy_cut outside (0, 0.1] throws") {
+TEST_CASE("band: energy_cut outside [kMinEnergyCut, kMaxEnergyCut] throws") {
   const JonswapSpectrum s(1.0, 8.0, 3.3);
   CHECK_THROWS_WITH_AS(frequency_band(s, 0.0), doctest::Contains("energy_cut"), std::invalid_argument);
   CHECK_THROWS_AS(frequency_band(s, 0.2), std::invalid_argument);
+  // 1e-16 would ask for the frequency below which 1 - 5e-17 of m0 lies: 1 in double precision.
+  CHECK_THROWS_WITH_AS(frequency_band(s, 1e-16), doctest::Contains("[1e-10, 0.1]"), std::invalid_argument);
+  const FrequencyBand widest = frequency_band(s, kMinEnergyCut);
+  CHECK(std::isfinite(widest.omega_hi_rad_s));
+  CHECK(widest.omega_hi_rad_s > frequency_band(s, 1e-4).omega_hi_rad_s);
   CHECK_THROWS_AS(direction_half_width_rad(CosineSpreading(2.0), -1.0), std::invalid_argument);
 }

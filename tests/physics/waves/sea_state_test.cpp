@@ -52,6 +52,12 @@ TEST_CASE("sea state: each invalid field throws with its name") {
   WaveSettings settings;
   settings.n_directions = 20;
   CHECK_THROWS_WITH_AS(validate(settings), doctest::Contains("n_directions"), std::invalid_argument);
+  settings.n_directions = kMaxDirections + 2;
+  CHECK_THROWS_WITH_AS(validate(settings), doctest::Contains("[1, 361]"), std::invalid_argument);
+  CHECK(is_valid_direction_count(kMaxDirections));
+  CHECK(is_valid_direction_count(1));
+  CHECK_FALSE(is_valid_direction_count(0));
+  CHECK_FALSE(is_valid_direction_count(22));
   settings = WaveSettings{};
   settings.energy_cut = 0.0;
   CHECK_THROWS_WITH_AS(validate(settings), doctest::Contains("energy_cut"), std::invalid_argument);
