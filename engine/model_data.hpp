@@ -12,6 +12,7 @@
 #include "engine/model.hpp"
 #include "engine/ode_world.hpp"
 #include "engine/rigid_body.hpp"
+#include "engine/wave_signals.hpp"
 #include "physics/contact/fender_law.hpp"
 #include "physics/contact/stick_slip.hpp"
 #include "physics/hydro/damping.hpp"
@@ -21,10 +22,6 @@
 #include "physics/waves/record_grid.hpp"
 
 namespace ctvsim::engine {
-
-// Number of synthesised wave signals: six excitation DOFs then the elevation at the fender.
-inline constexpr int kWaveSignals = 7;
-inline constexpr int kElevationSignal = 6;
 
 struct ModelData {
   CaseInputs inputs;                                             // what the model was built from

@@ -1,6 +1,7 @@
 # tools/campaign/: the ctvsim.campaign/1 reader: parsing, validation, resolution, fingerprint (issue 2).
 add_library(ctvsim_campaign STATIC
   campaign_reader.cpp
+  case_memory.cpp
   file_source.cpp
   fingerprint.cpp
   hydro_database_check.cpp
@@ -11,4 +12,4 @@ add_library(ctvsim_campaign STATIC
   validation_error.cpp
   vessel_reader.cpp
 )
-target_link_libraries(ctvsim_campaign PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen ctvsim_waves ctvsim_hydro)
+target_link_libraries(ctvsim_campaign PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen ctvsim_waves ctvsim_hydro ctvsim_contact)

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "physics/waves/band.hpp"
+#include "physics/waves/sea_state.hpp"
 #include "physics/waves/spectrum.hpp"
+#include "tools/campaign/case_memory.hpp"
 #include "tools/campaign/fingerprint.hpp"
 #include "tools/campaign/json_document.hpp"
 #include "tools/campaign/landing_reader.hpp"
@@ -28,6 +30,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMaxTimeStep_s = 0.1;                           // absolute bound on dt_s
 constexpr double kStepsPerShortestPeriod = 10.0;                 // dt_s <= shortest wave period / 10
 constexpr std::int64_t kMaxRunsPerCase = 1'000'000;
+
+// The energy cuts the wave bands accept (physics/waves/band.hpp).
+Interval energy_cut_range() { return Interval::closed(waves::kMinEnergyCut, waves::kMaxEnergyCut); }
 
 // The directory relative paths of FILE start from (empty for a bare file name).
 std::filesystem::path directory_of(const std::filesystem::path& file) { return file.parent_path(); }
@@ -108,6 +113,11 @@ engine::SimulationSpec read_simulation(ObjectReader& campaign) {
                              ? engine::RadiationMethod::convolution
                              : engine::RadiationMethod::state_space;
   simulation.memory_s = reader->number("memory_s", simulation.memory_s, Interval::positive(), "s");
+  if (simulation.memory_s < 2.0 * simulation.dt_s) {
+    reader->error("memory_s", format_number(simulation.memory_s),
+                  "must be >= 2 dt_s (" + format_number(2.0 * simulation.dt_s) + " s): the retardation functions "
+                  "need three samples");
+  }
   reader.close();
   return simulation;
 }
@@ -116,8 +126,16 @@ engine::SimulationSpec read_simulation(ObjectReader& campaign) {
 engine::WaveDiscretisationSpec read_waves(ObjectReader& campaign) {
   engine::WaveDiscretisationSpec waves;
   SectionReader reader(campaign, "waves");
-  waves.energy_cut = reader->number("energy_cut", waves.energy_cut, Interval::open_closed(0.0, 0.1), "fraction of m0");
-  waves.directions = static_cast<int>(reader->integer("directions", waves.directions, 1, 1000).value_or(waves.directions));
+  waves.energy_cut = reader->number("energy_cut", waves.energy_cut, energy_cut_range(), "fraction of m0");
+  const std::optional<std::int64_t> directions =
+      reader->integer("directions", waves.directions, 1, waves::kMaxDirections);
+  if (directions && !waves::is_valid_direction_count(static_cast<int>(*directions))) {
+    reader->error("directions", std::to_string(*directions),
+                  "must be odd (the mean direction is one of them), in [1, " + std::to_string(waves::kMaxDirections) +
+                      "]");
+  } else if (directions) {
+    waves.directions = static_cast<int>(*directions);
+  }
   waves.random_amplitudes = reader->boolean("random_amplitudes", waves.random_amplitudes);
   reader.close();
   return waves;
@@ -192,17 +210,24 @@ std::optional<scheduler::EarlyStopSpec> read_early_stop(ObjectReader& campaign) 
   return stop;
 }
 
+// Whether SEA was read without error (its wave band can be computed): the reader leaves a zero
+// height or period, and a gamma outside [1, 10], behind a bad value.
+bool has_valid_parameters(const engine::SeaStateSpec& sea) {
+  if (sea.regular) return sea.period_s > 0.0;
+  return sea.hs_m > 0.0 && sea.tp_s > 0.0 && sea.gamma >= 1.0 && sea.gamma <= 10.0;
+}
+
 // The shortest wave period (s) in the band of SEA, or nullopt when its parameters are invalid.
 std::optional<double> shortest_period_s(const engine::SeaStateSpec& sea, double energy_cut) {
-  if (sea.regular) return sea.period_s > 0.0 ? std::optional<double>(sea.period_s) : std::nullopt;
-  if (!(sea.hs_m > 0.0) || !(sea.tp_s > 0.0) || !(sea.gamma >= 1.0 && sea.gamma <= 10.0)) return std::nullopt;
+  if (!has_valid_parameters(sea)) return std::nullopt;
+  if (sea.regular) return sea.period_s;
   const waves::JonswapSpectrum spectrum(sea.hs_m, sea.tp_s, sea.gamma);
   return 2.0 * std::numbers::pi / waves::frequency_band(spectrum, energy_cut).omega_hi_rad_s;
 }
 
 // dt_s must resolve the shortest wave period of every sea state's band (kStepsPerShortestPeriod steps).
 void check_time_step(ObjectReader& campaign, const scheduler::Campaign& c) {
-  if (!(c.waves.energy_cut > 0.0 && c.waves.energy_cut <= 0.1)) return;
+  if (!energy_cut_range().contains(c.waves.energy_cut)) return;
   double shortest = kInf;
   std::size_t which = 0;
   for (std::size_t i = 0; i < c.sea_states.size(); ++i) {
@@ -218,6 +243,44 @@ void check_time_step(ObjectReader& campaign, const scheduler::Campaign& c) {
                        "must be <= a tenth of " + band + " of /sea_states/" + std::to_string(which) + ": " +
                            format_number(std::round(shortest * 1e4) / 1e4) + " s, so dt_s <= " +
                            format_number(std::floor(shortest / kStepsPerShortestPeriod * 1e5) / 1e5) + " s");
+}
+
+// Gigabytes for messages, two decimals: "4.21 GB".
+std::string gigabytes(double bytes) { return format_number(std::round(bytes / 1e7) / 100.0) + " GB"; }
+
+// Every case must fit in kMaxCaseMemoryBytes (case_memory.hpp): reports the largest case once, at the
+// key of its largest part: /simulation/memory_s (radiation kernels), /simulation/dt_s (wave record)
+// or /waves/directions (wave components).
+void check_case_memory(ObjectReader& campaign, const scheduler::Campaign& c, std::size_t database_frequencies) {
+  CaseMemory largest;
+  std::size_t which = 0;
+  for (std::size_t i = 0; i < c.sea_states.size(); ++i) {
+    if (!has_valid_parameters(c.sea_states[i])) continue;
+    const CaseMemory memory = case_memory(c, c.sea_states[i], database_frequencies);
+    if (memory.total_bytes() > largest.total_bytes()) {
+      largest = memory;
+      which = i;
+    }
+  }
+  if (!(largest.total_bytes() > kMaxCaseMemoryBytes)) return;
+  const std::string needs =
+      "makes the case of /sea_states/" + std::to_string(which) + " need about " + gigabytes(largest.total_bytes()) +
+      " (radiation kernels " + gigabytes(largest.radiation_bytes) + " for memory_s / dt_s = " +
+      format_number(std::floor(c.simulation.memory_s / c.simulation.dt_s)) + " samples, wave record " +
+      gigabytes(largest.wave_record_bytes) + ", wave components " + gigabytes(largest.wave_components_bytes) +
+      "); allowed: at most " + gigabytes(kMaxCaseMemoryBytes) + " a case";
+  const double largest_part =
+      std::max({largest.radiation_bytes, largest.wave_record_bytes, largest.wave_components_bytes});
+  if (largest_part == largest.radiation_bytes) {
+    campaign.error_below("simulation", "/memory_s", format_number(c.simulation.memory_s),
+                         needs + ": shorten memory_s or raise dt_s");
+  } else if (largest_part == largest.wave_record_bytes) {
+    campaign.error_below("simulation", "/dt_s", format_number(c.simulation.dt_s),
+                         needs + ": raise dt_s, or shorten duration_s or memory_s");
+  } else {
+    campaign.error_below("waves", "/directions", std::to_string(c.waves.directions),
+                         needs + ": use fewer directions, a larger energy_cut or a shorter duration_s");
+  }
 }
 
 // The fender must bear on the tubes: its length across the bow must exceed the clear gap between them.
@@ -251,11 +314,13 @@ scheduler::Campaign parse_campaign(std::string_view text, const std::filesystem:
   c.seed = reader.required_unsigned("seed").value_or(0);
   c.site = read_site(reader);
 
+  std::size_t database_frequencies = 0;
   std::optional<FileContext> vessel_context;
   std::optional<FileContext> landing_context;
   c.vessel = read_referenced<engine::VesselSpec>(
       reader, "vessel", "ctvsim.vessel/1", "", files,
-      [&](ObjectReader& r, bool in_file) { return read_vessel(r, in_file, c.site, files); }, vessel_context);
+      [&](ObjectReader& r, bool in_file) { return read_vessel(r, in_file, c.site, files, database_frequencies); },
+      vessel_context);
   if (const Json* landing = reader.raw("landing"); landing != nullptr && landing->is_null()) {
     c.landing.contact_enabled = false;  // no landing: the vessel floats free (decay and RAO campaigns)
     reader.put("landing", nullptr);
@@ -276,6 +341,7 @@ scheduler::Campaign parse_campaign(std::string_view text, const std::filesystem:
   reader.finish();
 
   check_time_step(reader, c);
+  check_case_memory(reader, c, database_frequencies);
   if (c.output.time_series_dt_s < c.simulation.dt_s) {
     reader.error_below("output", "/time_series_dt_s", format_number(c.output.time_series_dt_s),
                        "must be >= simulation dt_s (" + format_number(c.simulation.dt_s) + " s)");

@@ -5,9 +5,12 @@
 #include <cmath>
 #include <exception>
 #include <string>
+#include <utility>
 
 #include "physics/hydro/database.hpp"
+#include "physics/hydro/restoring.hpp"
 #include "physics/hydro/wamit_reader.hpp"
+#include "tools/campaign/vessel_reader.hpp"
 
 namespace ctvsim::campaign {
 
@@ -58,8 +61,36 @@ bool same_depth(double a_m, double b_m) {
 // A depth for messages: "14 m" or "infinite".
 std::string depth_words(double depth_m) { return std::isinf(depth_m) ? "infinite" : format_number(depth_m) + " m"; }
 
-// Parses the database of SPEC and reports what the vessel needs but it lacks.
-void check_database_content(const engine::VesselSpec& spec, const engine::SiteSpec& site, const ObjectReader& vessel,
+// Reports each free heave, roll or pitch that neither BODY's .hst nor an override gives restoring
+// (hydro::unrestored_free_dofs, the engine's own check), naming the override key that would fix it.
+void check_free_dofs_restored(const engine::VesselSpec& spec, const hydro::BodyHydro& body,
+                              const ObjectReader& vessel) {
+  hydro::RestoringOverrides overrides;
+  overrides.k33_N_m = spec.restoring.K33_N_m;
+  overrides.k44_Nm_rad = spec.restoring.K44_N_m_rad;
+  overrides.k55_Nm_rad = spec.restoring.K55_N_m_rad;
+  overrides.k35_N_rad = spec.restoring.K35_N_rad;
+  hydro::DofMask free{};
+  for (std::size_t k = 0; k < free.size(); ++k) free[k] = spec.free_dofs[k];
+  const hydro::Matrix6d c = hydro::restoring_matrix(body.restoring, overrides);
+  for (const int d : hydro::unrestored_free_dofs(c, free)) {
+    const char index = static_cast<char>('1' + d);                // WAMIT's 1-based mode number
+    std::string allowed = "gives the free ";
+    allowed += kDofNames[static_cast<std::size_t>(d)];
+    allowed += " no restoring (C";
+    allowed += {index, index};
+    allowed += " = " + format_number(c(d, d)) + " in " + spec.hydro.prefix.generic_string() + ".hst); a free heave, "
+               "roll or pitch needs restoring > 0: add its (";
+    allowed += {index, ',', index};
+    allowed += ") line to the .hst or give " + vessel.path_of("restoring") + "/";
+    allowed += kRestoringOverrideKeys[static_cast<std::size_t>(d)];
+    vessel.error_below("hydro", "/database", quoted(spec.hydro.prefix), std::move(allowed));
+  }
+}
+
+// Parses the database of SPEC and reports what the vessel needs but it lacks; returns its number of
+// radiation frequencies (0 when it does not parse).
+std::size_t check_database_content(const engine::VesselSpec& spec, const engine::SiteSpec& site, const ObjectReader& vessel,
                             const FileSource& files) {
   const hydro::WamitTexts texts = read_wamit_texts(spec.hydro.prefix, files);
   hydro::WamitReadOptions options;
@@ -75,7 +106,7 @@ void check_database_content(const engine::VesselSpec& spec, const engine::SiteSp
   } catch (const std::exception& e) {
     vessel.error_below("hydro", "/database", quoted(spec.hydro.prefix),
                        std::string("must be a readable WAMIT database: ") + e.what());
-    return;
+    return 0;
   }
   if (!std::isnan(db.depth_m) && !same_depth(db.depth_m, site.water_depth_m)) {
     vessel.error_below("hydro", "/database", quoted(spec.hydro.prefix),
@@ -87,8 +118,9 @@ void check_database_content(const engine::VesselSpec& spec, const engine::SiteSp
     vessel.error_below("hydro", "/body", std::to_string(spec.hydro.body_index),
                        "must be a body of " + spec.hydro.prefix.generic_string() + " (it has " +
                            std::to_string(db.n_bodies) + ")");
-    return;
+    return db.omega_rad_s.size();
   }
+  check_free_dofs_restored(spec, hydro::select_body(db, body0), vessel);
   for (int d = 0; d < engine::kDofCount; ++d) {
     if (!spec.free_dofs[static_cast<std::size_t>(d)]) continue;
     hydro::DofMask only{};
@@ -100,12 +132,14 @@ void check_database_content(const engine::VesselSpec& spec, const engine::SiteSp
                          std::string("must hold every DOF the vessel frees (free_dofs): ") + e.what());
     }
   }
+  return db.omega_rad_s.size();
 }
 
 }  // namespace
 
-void check_hydro_database(const engine::VesselSpec& spec, const engine::SiteSpec& site, const ObjectReader& vessel,
-                          const FileSource& files) {
+std::size_t check_hydro_database(const engine::VesselSpec& spec, const engine::SiteSpec& site,
+                                 const ObjectReader& vessel, const FileSource& files) {
+  std::size_t n_frequencies = 0;
   if (!spec.hydro.prefix.empty()) {
     bool complete = true;
     const auto report_missing = [&](const std::string& what) {
@@ -124,7 +158,7 @@ void check_hydro_database(const engine::VesselSpec& spec, const engine::SiteSpec
     if (needs_database_restoring(spec) && !files.is_readable(hydrostatics)) {
       report_missing(hydrostatics.generic_string() + " (hydrostatic restoring, needed: no override in /restoring)");
     }
-    if (complete) check_database_content(spec, site, vessel, files);
+    if (complete) n_frequencies = check_database_content(spec, site, vessel, files);
   }
   if (!spec.hydro.drift_prefix.empty()) {
     const std::filesystem::path pressure = with_extension(spec.hydro.drift_prefix, ".9");
@@ -135,6 +169,7 @@ void check_hydro_database(const engine::VesselSpec& spec, const engine::SiteSpec
                              " (pressure integration) nor " + momentum.generic_string() + " (momentum) is readable");
     }
   }
+  return n_frequencies;
 }
 
 }  // namespace ctvsim::campaign

@@ -2,6 +2,8 @@
 // WAMIT reader (physics/hydro), hold the vessel's body and every free DOF.
 #pragma once
 
+#include <cstddef>
+
 #include "engine/case_spec.hpp"
 #include "tools/campaign/file_source.hpp"
 #include "tools/campaign/object_reader.hpp"
@@ -16,8 +18,10 @@ namespace ctvsim::campaign {
 // - the body index beyond the database's bodies;
 // - a free DOF without its diagonal radiation entry at every frequency, or its excitation at every
 //   (frequency, heading) (hydro::require_complete, one error per DOF);
+// - a free heave, roll or pitch with no restoring (.hst term <= 0 and no override);
 // - a drift database with neither PREFIX.9 (pressure integration) nor PREFIX.8 (momentum).
-void check_hydro_database(const engine::VesselSpec& spec, const engine::SiteSpec& site, const ObjectReader& vessel,
-                          const FileSource& files);
+// Returns the number of radiation frequencies of the database (0 when it did not parse).
+std::size_t check_hydro_database(const engine::VesselSpec& spec, const engine::SiteSpec& site,
+                                 const ObjectReader& vessel, const FileSource& files);
 
 }  // namespace ctvsim::campaign

@@ -6,6 +6,8 @@
 #include <limits>
 #include <string>
 
+#include "physics/waves/spreading.hpp"
+
 namespace ctvsim::campaign {
 
 namespace {
@@ -35,7 +37,8 @@ engine::SeaStateSpec read_sea_state(const Json& value, const std::string& json_p
     sea.hs_m = reader.required_number("hs_m", Interval::open_closed(0.0, 30.0), "m").value_or(0.0);
     sea.tp_s = reader.required_number("tp_s", Interval::open_closed(0.0, 60.0), "s").value_or(0.0);
     sea.gamma = reader.number("gamma", sea.gamma, Interval::closed(1.0, 10.0), "JONSWAP peak enhancement");
-    sea.spreading_s = reader.number_or_word("spreading_s", kInf, "long_crested", Interval::closed_open(1.0, kInf),
+    sea.spreading_s = reader.number_or_word("spreading_s", kInf, "long_crested",
+                                            Interval::closed(1.0, waves::CosineSpreading::kMaxSpreadingS),
                                             "cos-2s exponent");
   }
   reader.finish();

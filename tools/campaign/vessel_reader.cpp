@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "tools/campaign/geometry_ranges.hpp"
 #include "tools/campaign/hydro_database_check.hpp"
 
 namespace ctvsim::campaign {
@@ -51,12 +52,12 @@ engine::HydroDatabaseSpec read_hydro(ObjectReader& vessel) {
 // Reads the mass, centre of gravity and inertia (radii of gyration or a tensor about G).
 engine::MassSpec read_mass(ObjectReader& vessel) {
   engine::MassSpec mass;
-  const std::optional<double> mass_t = vessel.required_number("mass_t", Interval::positive(), "t");
+  const std::optional<double> mass_t = vessel.required_number("mass_t", kVesselMass_t, "t");
   if (mass_t) {
     mass.mass_kg = *mass_t * kKgPerTonne;
     vessel.put("mass_kg", mass.mass_kg);
   }
-  mass.cog_B_m = vessel.vector3("centre_of_gravity_m", Interval::any(), "m, B frame: x forward, y port, z up")
+  mass.cog_B_m = vessel.vector3("centre_of_gravity_m", kVesselCoordinate_m, "m, B frame: x forward, y port, z up")
                      .value_or(Eigen::Vector3d::Zero());
   const bool has_radii = vessel.has("radii_of_gyration_m");
   const bool has_tensor = vessel.has("inertia_t_m2");
@@ -67,7 +68,7 @@ engine::MassSpec read_mass(ObjectReader& vessel) {
     return mass;
   }
   if (has_radii) {
-    const std::optional<Eigen::Vector3d> radii = vessel.vector3("radii_of_gyration_m", Interval::positive(), "m");
+    const std::optional<Eigen::Vector3d> radii = vessel.vector3("radii_of_gyration_m", kGyrationRadius_m, "m");
     if (radii && mass_t) mass.inertia_G_kg_m2 = (mass.mass_kg * radii->array().square()).matrix().asDiagonal();
   } else {
     const std::optional<Eigen::Matrix3d> tensor = vessel.matrix3("inertia_t_m2", "t m^2, about G, B axes");
@@ -77,9 +78,15 @@ engine::MassSpec read_mass(ObjectReader& vessel) {
       const bool positive = symmetric && Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(*tensor, Eigen::EigenvaluesOnly)
                                                  .eigenvalues()
                                                  .minCoeff() > 0.0;
+      const double largest_radius_m =
+          positive && mass_t ? std::sqrt(tensor->diagonal().maxCoeff() / *mass_t) : 0.0;
       if (!positive) {
         vessel.error("inertia_t_m2", describe_json(*vessel.raw("inertia_t_m2")),
                      "must be a symmetric positive definite 3 x 3 tensor (t m^2)");
+      } else if (!kGyrationRadius_m.contains(largest_radius_m)) {
+        vessel.error("inertia_t_m2", describe_json(*vessel.raw("inertia_t_m2")),
+                     "must give radii of gyration sqrt(I_ii / mass_t) " + kGyrationRadius_m.describe() +
+                         " m; its largest is " + format_number(largest_radius_m) + " m");
       } else {
         mass.inertia_G_kg_m2 = *tensor * kKgPerTonne;
       }
@@ -146,10 +153,14 @@ engine::RestoringOverrides read_restoring(ObjectReader& vessel) {
     return restoring;
   }
   ObjectReader reader(*value, vessel.path_of("restoring"), vessel.context());
-  read_restoring_term(reader, "K33_kN_m", "K33_N_m", Interval::positive(), "kN/m", restoring.K33_N_m);
-  read_restoring_term(reader, "K44_kN_m_rad", "K44_N_m_rad", Interval::positive(), "kN m/rad", restoring.K44_N_m_rad);
-  read_restoring_term(reader, "K55_kN_m_rad", "K55_N_m_rad", Interval::positive(), "kN m/rad", restoring.K55_N_m_rad);
-  read_restoring_term(reader, "K35_kN_rad", "K35_N_rad", Interval::any(), "kN/rad", restoring.K35_N_rad);
+  const auto key_of = [](engine::Dof dof) { return kRestoringOverrideKeys[static_cast<std::size_t>(dof)]; };
+  read_restoring_term(reader, key_of(engine::Dof::heave), "K33_N_m", kHeaveRestoring_kN_m, "kN/m",
+                      restoring.K33_N_m);
+  read_restoring_term(reader, key_of(engine::Dof::roll), "K44_N_m_rad", kRotationRestoring_kN_m_rad, "kN m/rad",
+                      restoring.K44_N_m_rad);
+  read_restoring_term(reader, key_of(engine::Dof::pitch), "K55_N_m_rad", kRotationRestoring_kN_m_rad, "kN m/rad",
+                      restoring.K55_N_m_rad);
+  read_restoring_term(reader, "K35_kN_rad", "K35_N_rad", kCouplingRestoring_kN_rad, "kN/rad", restoring.K35_N_rad);
   reader.finish();
   vessel.put("restoring", std::move(reader.resolved()));
   return restoring;
@@ -164,7 +175,7 @@ std::array<double, engine::kDofCount> read_damping_table(ObjectReader& damping, 
   if (value != nullptr) {
     ObjectReader reader(*value, damping.path_of(key), damping.context());
     for (std::size_t k = 0; k < table.size(); ++k) {
-      table[k] = reader.number(kDofNames[k], 0.0, Interval::non_negative(), k < 3 ? translation_unit : rotation_unit);
+      table[k] = reader.number(kDofNames[k], 0.0, kExtraDamping_SI, k < 3 ? translation_unit : rotation_unit);
     }
     reader.finish();
     damping.put(key, std::move(reader.resolved()));
@@ -195,7 +206,7 @@ engine::PropulsionSpec read_propulsion(ObjectReader& vessel, double gravity_m_s2
     return propulsion;
   }
   ObjectReader reader(*value, vessel.path_of("propulsion"), vessel.context());
-  const std::optional<double> pull_t = reader.required_number("bollard_pull_t", Interval::positive(), "t");
+  const std::optional<double> pull_t = reader.required_number("bollard_pull_t", kBollardPull_t, "t");
   if (pull_t) {
     propulsion.bollard_pull_N = *pull_t * kKgPerTonne * gravity_m_s2;
     reader.put("bollard_pull_N", propulsion.bollard_pull_N);
@@ -211,11 +222,13 @@ engine::PropulsionSpec read_propulsion(ObjectReader& vessel, double gravity_m_s2
     for (std::size_t i = 0; i < propellers->size(); ++i) {
       const Json& p = (*propellers)[i];
       const bool ok = p.is_array() && p.size() == 3 && p[0].is_number() && p[1].is_number() && p[2].is_number() &&
-                      std::isfinite(p[0].get<double>()) && std::isfinite(p[1].get<double>()) &&
-                      std::isfinite(p[2].get<double>());
+                      kVesselCoordinate_m.contains(p[0].get<double>()) &&
+                      kVesselCoordinate_m.contains(p[1].get<double>()) &&
+                      kVesselCoordinate_m.contains(p[2].get<double>());
       if (!ok) {
         reader.error_below("propellers_m", index_token(i), describe_json(p),
-                           "must be a position [x, y, z] of 3 finite numbers (m, B frame)");
+                           "must be a position [x, y, z] of 3 numbers, each " + kVesselCoordinate_m.describe() +
+                               " (m, B frame)");
         continue;
       }
       propulsion.propeller_positions_B_m.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
@@ -238,9 +251,9 @@ engine::FenderSpec read_fender(ObjectReader& vessel) {
   }
   ObjectReader reader(*value, vessel.path_of("fender"), vessel.context());
   fender.position_B_m =
-      reader.vector3("position_m", Interval::any(), "m, B frame").value_or(Eigen::Vector3d::Zero());
-  fender.width_m = reader.number("width_m", fender.width_m, Interval::positive(), "m");
-  fender.radius_m = reader.number("radius_m", fender.radius_m, Interval::positive(), "m");
+      reader.vector3("position_m", kVesselCoordinate_m, "m, B frame").value_or(Eigen::Vector3d::Zero());
+  fender.width_m = reader.number("width_m", fender.width_m, kFenderWidth_m, "m");
+  fender.radius_m = reader.number("radius_m", fender.radius_m, kFenderRadius_m, "m");
   reader.finish();
   vessel.put("fender", std::move(reader.resolved()));
   return fender;
@@ -254,7 +267,8 @@ std::optional<engine::Dof> dof_from_name(std::string_view name) {
   return static_cast<engine::Dof>(index);
 }
 
-engine::VesselSpec read_vessel(ObjectReader& vessel, bool in_file, const engine::SiteSpec& site, const FileSource& files) {
+engine::VesselSpec read_vessel(ObjectReader& vessel, bool in_file, const engine::SiteSpec& site, const FileSource& files,
+                               std::size_t& database_frequencies) {
   engine::VesselSpec spec;
   vessel.schema("ctvsim.vessel/1", in_file);
   const std::string default_name =
@@ -270,7 +284,7 @@ engine::VesselSpec read_vessel(ObjectReader& vessel, bool in_file, const engine:
   spec.propulsion = read_propulsion(vessel, site.gravity_m_s2);
   spec.fender = read_fender(vessel);
   vessel.finish();
-  check_hydro_database(spec, site, vessel, files);
+  database_frequencies = check_hydro_database(spec, site, vessel, files);
   return spec;
 }
 

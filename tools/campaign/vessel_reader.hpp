@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string_view>
 
@@ -14,13 +15,19 @@ namespace ctvsim::campaign {
 inline constexpr std::array<std::string_view, engine::kDofCount> kDofNames{"surge", "sway", "heave",
                                                                            "roll",  "pitch", "yaw"};
 
+// The key of "restoring" that overrides the diagonal term of each DOF ("" where there is none).
+inline constexpr std::array<std::string_view, engine::kDofCount> kRestoringOverrideKeys{"", "", "K33_kN_m",
+                                                                                        "K44_kN_m_rad",
+                                                                                        "K55_kN_m_rad", ""};
+
 // The DOF named NAME (surge .. yaw), or nullopt.
 std::optional<engine::Dof> dof_from_name(std::string_view name);
 
 // Reads the vessel object of VESSEL: SI conversion (t -> kg, kN -> N, bollard pull t -> N with the
 // SITE's g), defaults, range checks, and its hydrodynamic database checked in FILES (parsed with the
 // site's density and g). IN_FILE: the object is a whole vessel file (its "schema" is then required).
+// DATABASE_FREQUENCIES gets the database's number of radiation frequencies (0 when it did not parse).
 engine::VesselSpec read_vessel(ObjectReader& vessel, bool in_file, const engine::SiteSpec& site,
-                               const FileSource& files);
+                               const FileSource& files, std::size_t& database_frequencies);
 
 }  // namespace ctvsim::campaign

@@ -265,8 +265,8 @@ TEST_CASE("rule: thrust_fraction must be in (0, 1.5]") {
 
 TEST_CASE("rule: other section ranges") {
   const Json campaign = read_fixture("campaign.json");
-  check_single_error(with(campaign, "/waves/energy_cut", 0), "campaign.json", "/waves/energy_cut", "(0, 0.1]");
-  check_single_error(with(campaign, "/waves/directions", 0), "campaign.json", "/waves/directions", "[1, 1000]");
+  check_single_error(with(campaign, "/waves/energy_cut", 0), "campaign.json", "/waves/energy_cut", "[1e-10, 0.1]");
+  check_single_error(with(campaign, "/waves/directions", 0), "campaign.json", "/waves/directions", "[1, 361]");
   check_single_error(with(campaign, "/criteria/friction_limit", 1.5), "campaign.json", "/criteria/friction_limit",
                      "(0, 1]");
   check_single_error(with(campaign, "/criteria/carbon_trust_limit", 0), "campaign.json",
@@ -344,6 +344,33 @@ TEST_CASE("parse_campaign works from memory: a fuzzable string plus a virtual di
   CHECK(c.output.database == std::filesystem::path("virtual/fixture.sqlite"));
   const MemoryFileSource empty;
   CHECK_THROWS_AS(parse_campaign(text, "virtual/campaign.json", empty), ValidationErrors);
+}
+
+TEST_CASE("rule: energy_cut within the band's range, so the band of every sea state can be computed") {
+  const Json campaign = read_fixture("campaign.json");
+  // 1e-16 leaves 1 - 5e-17 of m0 below the band's upper edge: 1 in double precision.
+  for (const double cut : {1e-16, 1e-11, 0.11}) {
+    INFO("energy_cut = " << cut);
+    check_single_error(with(campaign, "/waves/energy_cut", cut), "campaign.json", "/waves/energy_cut",
+                       "[1e-10, 0.1]");
+  }
+  check_valid(with(with(campaign, "/waves/energy_cut", 1e-10), "/simulation/dt_s", 0.001));
+}
+
+TEST_CASE("rule: directions odd and at most 361, as the wave discretisation requires") {
+  const Json campaign = read_fixture("campaign.json");
+  check_single_error(with(campaign, "/waves/directions", 20), "campaign.json", "/waves/directions", "must be odd");
+  check_single_error(with(campaign, "/waves/directions", 363), "campaign.json", "/waves/directions", "[1, 361]");
+  check_single_error(with(campaign, "/waves/directions", 1000), "campaign.json", "/waves/directions", "[1, 361]");
+  check_valid(with(campaign, "/waves/directions", 361));
+  CHECK(parse_fixture(with(campaign, "/waves/directions", 1)).waves.directions == 1);
+}
+
+TEST_CASE("rule: memory_s must give the retardation functions at least three samples") {
+  const Json campaign = read_fixture("campaign.json");
+  check_single_error(with(campaign, "/simulation/memory_s", 0.015), "campaign.json", "/simulation/memory_s",
+                     ">= 2 dt_s");
+  check_valid(with(campaign, "/simulation/memory_s", 0.02));
 }
 
 }  // namespace ctvsim::campaign::test

@@ -34,12 +34,15 @@ TEST_CASE("rule: gamma must be in [1, 10]") {
   check_valid(with(campaign, "/sea_states/0/gamma", 10));
 }
 
-TEST_CASE("rule: spreading_s must be >= 1 or \"long_crested\"") {
+TEST_CASE("rule: spreading_s must be in [1, 1000] (the spreading's own bound) or \"long_crested\"") {
   const Json campaign = read_fixture("campaign.json");
   check_single_error(with(campaign, "/sea_states/0/spreading_s", 0.5), "campaign.json", "/sea_states/0/spreading_s",
                      "\"long_crested\"");
   check_single_error(with(campaign, "/sea_states/0/spreading_s", "long-crested"), "campaign.json",
-                     "/sea_states/0/spreading_s", ">= 1");
+                     "/sea_states/0/spreading_s", "[1, 1000]");
+  check_single_error(with(campaign, "/sea_states/0/spreading_s", 1001), "campaign.json", "/sea_states/0/spreading_s",
+                     "[1, 1000]");
+  check_valid(with(campaign, "/sea_states/0/spreading_s", 1000));
   check_valid(with(campaign, "/sea_states/0/spreading_s", 1));
   const scheduler::Campaign c = parse_fixture(with(campaign, "/sea_states/0/spreading_s", "long_crested"));
   CHECK(std::isinf(c.sea_states[0].spreading_s));

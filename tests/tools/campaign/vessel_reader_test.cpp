@@ -38,8 +38,8 @@ TEST_CASE("dof names map to WAMIT order") {
 
 TEST_CASE("rule: the vessel mass must be positive") {
   const Json campaign = campaign_with_inline_vessel();
-  check_single_error(with(campaign, "/vessel/mass_t", 0), "campaign.json", "/vessel/mass_t", "> 0");
-  check_single_error(with(campaign, "/vessel/mass_t", -100), "campaign.json", "/vessel/mass_t", "> 0");
+  check_single_error(with(campaign, "/vessel/mass_t", 0), "campaign.json", "/vessel/mass_t", "in (0, 100000]");
+  check_single_error(with(campaign, "/vessel/mass_t", -100), "campaign.json", "/vessel/mass_t", "in (0, 100000]");
   check_single_error(without(campaign, "/vessel/mass_t"), "campaign.json", "/vessel/mass_t", "required");
 }
 
@@ -86,7 +86,7 @@ TEST_CASE("rule: exactly one of radii_of_gyration_m and inertia_t_m2") {
   check_single_error(with(with_tensor, "/vessel/inertia_t_m2/1", Json::array({0, 1})), "campaign.json",
                      "/vessel/inertia_t_m2/1", "row of 3");
   check_single_error(with(campaign, "/vessel/radii_of_gyration_m/1", 0), "campaign.json",
-                     "/vessel/radii_of_gyration_m/1", "> 0");
+                     "/vessel/radii_of_gyration_m/1", "in (0, 100]");
   check_single_error(with(campaign, "/vessel/centre_of_gravity_m", Json::array({0, 0})), "campaign.json",
                      "/vessel/centre_of_gravity_m", "3 numbers");
 }
@@ -109,7 +109,7 @@ TEST_CASE("restoring overrides are optional each, and positive on the diagonal")
   CHECK_FALSE(c.vessel.restoring.K35_N_rad.has_value());
   CHECK(c.vessel.restoring.K33_N_m.has_value());
   check_single_error(with(campaign, "/vessel/restoring/K44_kN_m_rad", 0), "campaign.json",
-                     "/vessel/restoring/K44_kN_m_rad", "> 0");
+                     "/vessel/restoring/K44_kN_m_rad", "in (0, 10000000000]");
   check_valid(with(campaign, "/vessel/restoring/K35_kN_rad", -700));
   check_single_error(with(campaign, "/vessel/restoring/K34_kN_rad", 1), "campaign.json", "/vessel/restoring/K34_kN_rad",
                      "unknown");
@@ -121,7 +121,7 @@ TEST_CASE("damping tables take DOF names and non-negative SI values") {
   CHECK(c.vessel.damping.linear[2] == 2.5e4);
   CHECK(c.vessel.damping.quadratic[3] == 1.5e6);
   check_single_error(with(campaign, "/vessel/damping/quadratic/roll", -1), "campaign.json",
-                     "/vessel/damping/quadratic/roll", ">= 0");
+                     "/vessel/damping/quadratic/roll", "in [0, 1000000000000]");
   check_single_error(with(campaign, "/vessel/damping/quadratic/rol", 1), "campaign.json",
                      "/vessel/damping/quadratic/rol", "unknown");
   check_single_error(with(campaign, "/vessel/damping/cubic", Json::object()), "campaign.json", "/vessel/damping/cubic",
@@ -131,12 +131,13 @@ TEST_CASE("damping tables take DOF names and non-negative SI values") {
 TEST_CASE("propulsion and fender checks") {
   const Json campaign = campaign_with_inline_vessel();
   check_single_error(with(campaign, "/vessel/propulsion/bollard_pull_t", 0), "campaign.json",
-                     "/vessel/propulsion/bollard_pull_t", "> 0");
+                     "/vessel/propulsion/bollard_pull_t", "in (0, 1000]");
   check_single_error(with(campaign, "/vessel/propulsion/propellers_m", Json::array()), "campaign.json",
                      "/vessel/propulsion/propellers_m", "non-empty");
   check_single_error(with(campaign, "/vessel/propulsion/propellers_m/1", Json::array({1, 2})), "campaign.json",
                      "/vessel/propulsion/propellers_m/1", "[x, y, z]");
-  check_single_error(with(campaign, "/vessel/fender/width_m", 0), "campaign.json", "/vessel/fender/width_m", "> 0");
+  check_single_error(with(campaign, "/vessel/fender/width_m", 0), "campaign.json", "/vessel/fender/width_m",
+                     "in (0, 20]");
   check_single_error(without(campaign, "/vessel/fender/position_m"), "campaign.json", "/vessel/fender/position_m",
                      "required");
   check_single_error(with(campaign, "/vessel/hydro/body", 0), "campaign.json", "/vessel/hydro/body", "[1, 100]");
@@ -221,6 +222,90 @@ TEST_CASE("the WAMIT validation runs pass the database check (skipped without th
   campaign = with(campaign, "/vessel/hydro/database", rm3.generic_string());
   check_valid(with(campaign, "/vessel/hydro/body", 2));
   check_single_error(with(campaign, "/vessel/hydro/body", 3), "campaign.json", "/vessel/hydro/body", "it has 2");
+}
+
+TEST_CASE("rule: every vessel input lies in its physical range") {
+  const Json campaign = campaign_with_inline_vessel();
+  struct Case {
+    const char* pointer;                                         // the value set, below /vessel
+    double value;
+    const char* error_at;                                        // where the error is reported, below /vessel
+    const char* allowed;                                         // part of the allowed-text
+  };
+  const Case cases[] = {
+      {"/mass_t", 1e154, "/mass_t", "in (0, 100000]"},
+      {"/centre_of_gravity_m/2", 1e154, "/centre_of_gravity_m/2", "in [-100, 100]"},
+      {"/centre_of_gravity_m/0", -101, "/centre_of_gravity_m/0", "in [-100, 100]"},
+      {"/radii_of_gyration_m/1", 1e154, "/radii_of_gyration_m/1", "in (0, 100]"},
+      {"/restoring/K33_kN_m", 1e154, "/restoring/K33_kN_m", "in (0, 10000000]"},
+      {"/restoring/K55_kN_m_rad", 1e154, "/restoring/K55_kN_m_rad", "in (0, 10000000000]"},
+      {"/restoring/K35_kN_rad", -1e154, "/restoring/K35_kN_rad", "in [-10000000000, 10000000000]"},
+      {"/damping/quadratic/roll", 1e154, "/damping/quadratic/roll", "in [0, 1000000000000]"},
+      {"/propulsion/bollard_pull_t", 1e154, "/propulsion/bollard_pull_t", "in (0, 1000]"},
+      {"/propulsion/propellers_m/0/2", 1e154, "/propulsion/propellers_m/0", "each in [-100, 100]"},
+      {"/fender/position_m/0", 1e154, "/fender/position_m/0", "in [-100, 100]"},
+      {"/fender/width_m", 1e154, "/fender/width_m", "in (0, 20]"},
+      {"/fender/radius_m", 1e154, "/fender/radius_m", "in (0, 5]"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.pointer << " = " << c.value);
+    check_single_error(with(campaign, std::string("/vessel") + c.pointer, c.value), "campaign.json",
+                       std::string("/vessel") + c.error_at, c.allowed);
+  }
+  // An inertia tensor whose radii of gyration exceed the range (sqrt(1e160 / 100 t)).
+  const Json huge = Json::array({{1e160, 0, 0}, {0, 3906.25, 0}, {0, 0, 3906.25}});
+  check_single_error(with(without(campaign, "/vessel/radii_of_gyration_m"), "/vessel/inertia_t_m2", huge),
+                     "campaign.json", "/vessel/inertia_t_m2", "radii of gyration");
+}
+
+TEST_CASE("rule: a free heave, roll or pitch needs restoring, from the .hst or an override") {
+  // The fixture vessel overrides every term; without the overrides the restoring comes from box.hst.
+  Json vessel = read_fixture("vessel.json");
+  vessel.erase("restoring");
+  CHECK(errors_with_vessel_file(vessel).empty());
+  const std::string hst = fixture_text("hydro/box.hst");
+  // The .hst text with the line starting ROW_COL replaced by LINE ("" = the line removed).
+  const auto hst_with = [&](const std::string& row_col, const std::string& line) {
+    const std::size_t at = hst.find(row_col);
+    REQUIRE(at != std::string::npos);
+    const std::size_t end = hst.find('\n', at) + 1;
+    return hst.substr(0, at) + (line.empty() ? std::string() : line + "\n") + hst.substr(end);
+  };
+  struct Case {
+    std::string hst;                                             // the .hst text
+    const char* dof;                                             // the DOF left without restoring
+    const char* key;                                             // the override that would fix it
+  };
+  const Case cases[] = {
+      {hst_with("     3     3", ""), "heave", "/restoring/K33_kN_m"},  // no (3,3) line
+      {hst_with("     4     4", "     4     4  0.000000E+00"), "roll", "/restoring/K44_kN_m_rad"},
+      {hst_with("     5     5", "     5     5 -2.000000E+00"), "pitch", "/restoring/K55_kN_m_rad"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.dof);
+    MemoryFileSource files;
+    files.add("f/vessel.json", vessel.dump());
+    files.add("f/landing.json", read_fixture("landing.json").dump());
+    add_box_database(files, "f/hydro/box");
+    files.add("f/hydro/box.hst", c.hst);
+    std::vector<ValidationError> errors;
+    try {
+      parse_campaign(read_fixture("campaign.json").dump(), "f/campaign.json", files);
+    } catch (const ValidationErrors& e) {
+      errors = e.errors();
+    }
+    INFO(all_text(errors));
+    REQUIRE(errors.size() == 1);
+    CHECK(errors[0].file == "f/vessel.json");
+    CHECK(errors[0].json_path == "/hydro/database");
+    CHECK(errors[0].allowed.find(std::string("free ") + c.dof + " no restoring") != std::string::npos);
+    CHECK(errors[0].allowed.find(c.key) != std::string::npos);
+    // The override fixes it.
+    Json fixed = vessel;
+    fixed[Json::json_pointer(c.key)] = 1000.0;
+    files.add("f/vessel.json", fixed.dump());
+    CHECK_NOTHROW(parse_campaign(read_fixture("campaign.json").dump(), "f/campaign.json", files));
+  }
 }
 
 }  // namespace ctvsim::campaign::test

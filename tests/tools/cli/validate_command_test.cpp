@@ -1,5 +1,6 @@
 // Tests of tools/cli/command_validate.cpp through the built ctvsim executable: exit codes, the
-// resolved campaign on stdout, every error on stderr, and nothing written.
+// resolved campaign on stdout, every error on stderr, and nothing written; and that `run` refuses
+// what `validate` refuses, with the same error.
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -8,6 +9,8 @@
 #include <iterator>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -149,8 +152,108 @@ TEST_CASE("a vessel file's errors name the vessel file") {
   const Outcome outcome = run_ctvsim("validate c.json", work, capture);
   INFO(outcome.err);
   CHECK(outcome.exit_code == 2);
-  CHECK(outcome.err.find("  v.json: /mass_t = \"heavy\": must be a number > 0 (t)") != std::string::npos);
+  CHECK(outcome.err.find("  v.json: /mass_t = \"heavy\": must be a number in (0, 100000] (t)") != std::string::npos);
   CHECK(entries(work) == std::set<std::string>{"c.json", "v.json"});
   fs::remove_all(work);
   fs::remove_all(capture);
+}
+
+namespace {
+
+// A campaign directory made for one hostile input: the campaign c.json and any vessel or landing
+// file beside it, written from the fixtures with one value changed.
+struct HostileCase {
+  std::string name;                                              // what is wrong, for messages
+  std::vector<std::pair<std::string, std::string>> files;        // file name in the work dir -> content
+  std::string error;                                             // the line validate and run must both print
+  std::string allowed_part;                                      // a part of its allowed-text
+};
+
+// The fixture campaign with its vessel and landing referenced by absolute path, POINTER set to VALUE.
+std::string fixture_campaign_with(const std::string& pointer, const nlohmann::json& value) {
+  nlohmann::json campaign = nlohmann::json::parse(read_text(fixtures_dir() / "campaign.json"));
+  campaign["vessel"] = (fixtures_dir() / "vessel.json").string();
+  campaign["landing"] = (fixtures_dir() / "landing.json").string();
+  if (!pointer.empty()) campaign[nlohmann::json::json_pointer(pointer)] = value;
+  return campaign.dump(2);
+}
+
+// The fixture file NAME (vessel.json or landing.json) with POINTER set to VALUE, its relative
+// database paths made absolute.
+nlohmann::json fixture_file_with(const std::string& name, const std::string& pointer, const nlohmann::json& value) {
+  nlohmann::json file = nlohmann::json::parse(read_text(fixtures_dir() / name));
+  if (file.contains("hydro")) {
+    file["hydro"]["database"] = (fixtures_dir() / "hydro" / "box").string();
+    file["hydro"]["drift_database"] = (fixtures_dir() / "hydro" / "box").string();
+  }
+  file[nlohmann::json::json_pointer(pointer)] = value;
+  return file;
+}
+
+// The hostile inputs that validate once passed and run then refused, crashed on or blew up in.
+std::vector<HostileCase> hostile_cases() {
+  std::vector<HostileCase> cases;
+  cases.push_back({"energy_cut 1e-16", {{"c.json", fixture_campaign_with("/waves/energy_cut", 1e-16)}},
+                   "c.json: /waves/energy_cut = 1e-16: must be a number in [1e-10, 0.1]", ""});
+  cases.push_back({"even directions", {{"c.json", fixture_campaign_with("/waves/directions", 20)}},
+                   "c.json: /waves/directions = 20: must be odd", ""});
+  cases.push_back({"directions above 361", {{"c.json", fixture_campaign_with("/waves/directions", 363)}},
+                   "c.json: /waves/directions = 363: must be an integer in [1, 361]", ""});
+  cases.push_back({"spreading_s above 1000", {{"c.json", fixture_campaign_with("/sea_states/0/spreading_s", 1001)}},
+                   "c.json: /sea_states/0/spreading_s = 1001: must be a number in [1, 1000]", ""});
+  cases.push_back({"dt_s 1e-8", {{"c.json", fixture_campaign_with("/simulation/dt_s", 1e-8)}},
+                   "c.json: /simulation/dt_s = 1e-08: makes the case of /sea_states/0 need about",
+                   "allowed: at most 2 GB a case"});
+  nlohmann::json flat = fixture_file_with("landing.json", "/contact/model", "compliant");
+  flat["contact"]["force_deflection"] = {{0.0, 0.0}, {0.05, 40.0}, {0.1, 40.0}};
+  nlohmann::json campaign = nlohmann::json::parse(fixture_campaign_with("", nullptr));
+  campaign["landing"] = "l.json";
+  cases.push_back({"flat fender curve", {{"c.json", campaign.dump()}, {"l.json", flat.dump()}},
+                   "l.json: /contact/force_deflection/2 = [0.1,40.0]: ", "forces must increase strictly"});
+  const nlohmann::json tall = fixture_file_with("landing.json", "/tubes/top_z_m", 1e154);
+  cases.push_back({"tube top at 1e154 m", {{"c.json", campaign.dump()}, {"l.json", tall.dump()}},
+                   "l.json: /tubes/top_z_m = 1e+154: must be a number in [-100, 100] (m, world frame)", ""});
+  // A .hst without its (3,3) line and a vessel without the K33 override: free heave, no restoring.
+  std::string hst = read_text(fixtures_dir() / "hydro" / "box.hst");
+  const std::size_t line = hst.find("     3     3");
+  hst.erase(line, hst.find('\n', line) + 1 - line);
+  nlohmann::json vessel = fixture_file_with("vessel.json", "/hydro/database", "box");
+  vessel["restoring"].erase("K33_kN_m");
+  nlohmann::json with_vessel = nlohmann::json::parse(fixture_campaign_with("", nullptr));
+  with_vessel["vessel"] = "v.json";
+  cases.push_back({".hst without its (3,3) line",
+                   {{"c.json", with_vessel.dump()},
+                    {"v.json", vessel.dump()},
+                    {"box.1", read_text(fixtures_dir() / "hydro" / "box.1")},
+                    {"box.3", read_text(fixtures_dir() / "hydro" / "box.3")},
+                    {"box.hst", hst}},
+                   "v.json: /hydro/database = \"box\": gives the free heave no restoring", "/restoring/K33_kN_m"});
+  return cases;
+}
+
+}  // namespace
+
+TEST_CASE("validate and run agree on inputs validate once passed: both exit 2 naming file and path, write nothing") {
+  for (const HostileCase& hostile : hostile_cases()) {
+    INFO(hostile.name);
+    const fs::path work = make_temp_dir("work");
+    const fs::path capture = make_temp_dir("capture");
+    std::set<std::string> written;
+    for (const auto& [name, content] : hostile.files) {
+      write_text(work / name, content);
+      written.insert(name);
+    }
+    for (const std::string command : {"validate c.json", "run c.json --db out.sqlite --quiet"}) {
+      INFO(command);
+      const Outcome outcome = run_ctvsim(command, work, capture);
+      INFO(outcome.err);
+      CHECK(outcome.exit_code == 2);
+      CHECK(outcome.out.empty());
+      CHECK(outcome.err.find(hostile.error) != std::string::npos);
+      CHECK(outcome.err.find(hostile.allowed_part) != std::string::npos);
+      CHECK(entries(work) == written);
+    }
+    fs::remove_all(work);
+    fs::remove_all(capture);
+  }
 }
