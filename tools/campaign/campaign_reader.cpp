@@ -265,9 +265,10 @@ void check_case_memory(ObjectReader& campaign, const scheduler::Campaign& c, std
   if (!(largest.total_bytes() > kMaxCaseMemoryBytes)) return;
   const std::string needs =
       "makes the case of /sea_states/" + std::to_string(which) + " need about " + gigabytes(largest.total_bytes()) +
-      " (radiation kernels " + gigabytes(largest.radiation_bytes) + " for memory_s / dt_s = " +
-      format_number(std::floor(c.simulation.memory_s / c.simulation.dt_s)) + " samples, wave record " +
-      gigabytes(largest.wave_record_bytes) + ", wave components " + gigabytes(largest.wave_components_bytes) +
+      " (radiation kernels " + gigabytes(largest.radiation_bytes) + " for memory_s / dt_s + 1 = " +
+      format_number(largest.radiation_samples) + " samples, wave record " + gigabytes(largest.wave_record_bytes) +
+      " for " + format_number(largest.record_samples) + " samples, wave components " +
+      gigabytes(largest.wave_components_bytes) +
       "); allowed: at most " + gigabytes(kMaxCaseMemoryBytes) + " a case";
   const double largest_part =
       std::max({largest.radiation_bytes, largest.wave_record_bytes, largest.wave_components_bytes});

@@ -45,9 +45,11 @@ CaseMemory case_memory(const scheduler::Campaign& c, const engine::SeaStateSpec&
   hydro::RetardationOptions options;
   options.dt_s = c.simulation.dt_s;
   options.memory_s = c.simulation.memory_s;
+  memory.radiation_samples = hydro::retardation_samples(options);
   memory.radiation_bytes = hydro::retardation_memory_bytes(options, engine::kDofCount, n_frequencies);
+  memory.record_samples = record_samples(c.simulation);
   // The series, one FFT period of real samples and its half spectrum of complex bins.
-  memory.wave_record_bytes = record_samples(c.simulation) * (engine::kWaveSignals * kRealBytes + 2.0 * kRealBytes);
+  memory.wave_record_bytes = memory.record_samples * (engine::kWaveSignals * kRealBytes + 2.0 * kRealBytes);
   // Per component: the transfers of every signal, the incident amplitude scratch, the drift
   // coefficients of the six DOFs and the amplitude.
   const double component_bytes = (engine::kWaveSignals + 1) * kComplexBytes + (engine::kDofCount + 1) * kRealBytes;

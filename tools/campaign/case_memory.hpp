@@ -15,6 +15,8 @@ inline constexpr double kMaxCaseMemoryBytes = 2e9;
 
 // The largest arrays of one case, bytes.
 struct CaseMemory {
+  double radiation_samples = 0.0;      // samples of each retardation function (hydro::retardation_samples)
+  double record_samples = 0.0;         // samples of one run's wave record, (ramp_s + duration_s) / dt_s + 1
   double radiation_bytes = 0.0;        // retardation kernels and their cosine weights (hydro::retardation_memory_bytes)
   double wave_record_bytes = 0.0;      // one run's wave series (samples x engine::kWaveSignals) and FFT buffers
   double wave_components_bytes = 0.0;  // transfer, drift and amplitude coefficients of every wave component

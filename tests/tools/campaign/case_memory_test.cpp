@@ -9,6 +9,7 @@ namespace ctvsim::campaign::test {
 TEST_CASE("the memory estimate counts the kernels, the wave record and the wave components") {
   const scheduler::Campaign c = parse_fixture(read_fixture("campaign.json"));
   const CaseMemory regular = case_memory(c, c.sea_states[1], 10);
+  CHECK(regular.radiation_samples == 3001.0);
   // 30 s / 0.01 s + 1 samples x (10 frequencies + 1 + 40 tail nodes + 36 pairs) x 8 bytes.
   CHECK(regular.radiation_bytes == doctest::Approx(3001.0 * 87.0 * 8.0).epsilon(1e-4));
   // (30 + 600) s / 0.01 s + 1 samples x (7 signals + 2 FFT words) x 8 bytes.
@@ -42,7 +43,8 @@ TEST_CASE("rule: a case must fit in the memory a case may use; the message gives
   REQUIRE(errors.size() == 1);
   CHECK(errors[0].value == "1e-06");
   CHECK(errors[0].allowed.find("makes the case of /sea_states/0 need about") != std::string::npos);
-  CHECK(errors[0].allowed.find("memory_s / dt_s = 30000000 samples") != std::string::npos);
+  CHECK(errors[0].allowed.find("memory_s / dt_s + 1 = 30000001 samples") != std::string::npos);
+  CHECK(errors[0].allowed.find("wave record 45.36 GB for 630000001 samples") != std::string::npos);
 }
 
 }  // namespace ctvsim::campaign::test
