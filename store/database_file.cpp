@@ -2,6 +2,7 @@
 #include "store/database_file.hpp"
 
 #include <cstdio>
+#include <string>
 #include <system_error>
 
 #include "store/schema.hpp"
@@ -96,7 +97,80 @@ void check_directory_writable(const std::filesystem::path& path) {
   std::filesystem::remove(probe, ec);
 }
 
+namespace {
+
+// Returns what the file STATUS is, as the refusal names it.
+std::string file_kind(const std::filesystem::file_status& status) {
+  switch (status.type()) {
+    case std::filesystem::file_type::directory:
+      return "a directory";
+    case std::filesystem::file_type::symlink:
+      return "a symbolic link";
+    case std::filesystem::file_type::block:
+      return "a block device";
+    case std::filesystem::file_type::character:
+      return "a character device";
+    case std::filesystem::file_type::fifo:
+      return "a FIFO";
+    case std::filesystem::file_type::socket:
+      return "a socket";
+    default:
+      return "not a regular file";
+  }
+}
+
+}  // namespace
+
+void check_database_location(const std::filesystem::path& path) {
+  for (const char* suffix : kDatabaseFileSuffixes) {
+    const std::filesystem::path file = path.string() + suffix;
+    std::error_code ec;
+    const std::filesystem::file_status status = std::filesystem::symlink_status(file, ec);
+    if (status.type() == std::filesystem::file_type::not_found ||
+        status.type() == std::filesystem::file_type::regular) {
+      continue;
+    }
+    std::string message = "results database '" + path.string() + "': '" + file.string() + "' is " +
+                          (ec ? "unreadable (" + ec.message() + ")" : file_kind(status));
+    if (status.type() == std::filesystem::file_type::symlink) {
+      message += " (to '" + std::filesystem::read_symlink(file, ec).string() +
+                 "'); ctvsim writes a database only at its own path: name the target itself";
+    } else {
+      message += "; a results database and its -wal, -shm and -journal files must be regular files or absent";
+    }
+    throw StoreError(StoreErrorKind::bad_input, message);
+  }
+}
+
+void check_replaceable(const std::filesystem::path& path) {
+  try {
+    // A non-blank file is replaceable when it has ctvsim's schema; schema_version throws otherwise.
+    if (!is_blank_database(path)) {
+      Connection conn(path, Connection::Mode::read_only);
+      schema_version(conn);
+    }
+  } catch (const StoreError& e) {
+    throw StoreError(StoreErrorKind::bad_input, std::string(e.what()) +
+                                                    "; ctvsim replaces only a ctvsim results database, so it "
+                                                    "is left as it is");
+  }
+}
+
+void remove_database_files(const std::filesystem::path& path) {
+  for (const char* suffix : kDatabaseFileSuffixes) {
+    const std::filesystem::path file = path.string() + suffix;
+    std::error_code ec;
+    std::filesystem::remove(file, ec);
+    if (ec) {
+      throw StoreError(StoreErrorKind::bad_input,
+                       "cannot replace results database: removing '" + file.string() + "' failed: " +
+                           ec.message());
+    }
+  }
+}
+
 bool is_blank_database(const std::filesystem::path& path) {
+  check_database_location(path);
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     return true;

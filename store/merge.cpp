@@ -2,10 +2,12 @@
 #include "store/merge.hpp"
 
 #include <string>
-#include <system_error>
+#include <string_view>
 
 #include "store/criteria_columns.hpp"
 #include "store/database_file.hpp"
+#include "store/database_lock.hpp"
+#include "store/output_file.hpp"
 #include "store/schema.hpp"
 #include "store/sqlite_handle.hpp"
 
@@ -13,11 +15,12 @@ namespace ctvsim::store {
 
 namespace {
 
-// Removes PATH and its SQLite side files, ignoring files that do not exist.
-void remove_quietly(const std::filesystem::path& path) {
-  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
-    std::error_code ec;
-    std::filesystem::remove(path.string() + suffix, ec);
+// Removes the partly built merge TEMP and its side files, keeping the error that is on its way.
+void remove_merge_leftovers(const std::filesystem::path& temp) {
+  try {
+    remove_database_files(temp);
+  } catch (const StoreError&) {
+    // The merge's own error is the one to report; the leftover is named "<OUT>.merging".
   }
 }
 
@@ -48,8 +51,10 @@ void checkpoint(const std::filesystem::path& path) {
 // its runs as added or duplicate in SUMMARY unless it is the old output (COUNTED false).
 void copy_source(Connection& conn, const std::filesystem::path& source, bool first, bool counted,
                  MergeSummary& summary) {
+  // Read-only and, without a -wal file, immutable: reading a source never changes it (not even the
+  // checkpoint SQLite runs when the last connection of a WAL database closes).
   Statement attach(conn, "ATTACH DATABASE ?1 AS src");
-  attach.bind(1, std::string_view(source.string()));
+  attach.bind(1, std::string_view(read_only_uri(source)));
   attach.run();
   {
     Transaction tx(conn);
@@ -88,21 +93,21 @@ MergeSummary merge_databases(const std::filesystem::path& out,
   if (inputs.empty()) {
     throw StoreError(StoreErrorKind::bad_input, "merge needs at least one input database");
   }
-  std::error_code ec;
+  check_database_location(out);
+  std::vector<CommandInput> named_inputs;
+  for (const auto& input : inputs) {
+    named_inputs.push_back(CommandInput{"the input database", input});
+  }
+  refuse_output_that_is_input(out, "the merge output", named_inputs);
+  check_directory_writable(out);
+  const DatabaseLock lock(out, "ctvsim merge");
   const bool out_exists = !is_blank_database(out);
   std::vector<std::filesystem::path> sources;
   if (out_exists) {
     sources.push_back(out);
   }
-  for (const auto& input : inputs) {
-    if (std::filesystem::exists(out, ec) && std::filesystem::equivalent(input, out, ec)) {
-      throw StoreError(StoreErrorKind::bad_input, "the merge output '" + out.string() +
-                                                      "' is also listed as an input ('" +
-                                                      input.string() + "')");
-    }
-    sources.push_back(input);
-  }
-  // Check every database before writing anything.
+  sources.insert(sources.end(), inputs.begin(), inputs.end());
+  // Check every database before writing anything; until the rename at the end, OUT is only read.
   const CampaignRecord reference = checked_campaign(sources.front());
   for (std::size_t i = 1; i < sources.size(); ++i) {
     const CampaignRecord other = checked_campaign(sources[i]);
@@ -114,13 +119,10 @@ MergeSummary merge_databases(const std::filesystem::path& out,
                            "' (fingerprint " + other.fingerprint + ")");
     }
   }
-  check_directory_writable(out);
-  if (out_exists) {
-    checkpoint(out);
-  }
 
   const std::filesystem::path temp = out.string() + ".merging";
-  remove_quietly(temp);
+  check_replaceable(temp);  // what a killed merge left, or nothing; never a file of the user's
+  remove_database_files(temp);
   MergeSummary summary;
   summary.inputs = inputs.size();
   try {
@@ -144,16 +146,21 @@ MergeSummary merge_databases(const std::filesystem::path& out,
       summary.runs_total = static_cast<std::size_t>(conn.query_int("SELECT count(*) FROM runs"));
       summary.series_total = static_cast<std::size_t>(conn.query_int("SELECT count(*) FROM series"));
     }
-    for (const char* suffix : {"-wal", "-shm", "-journal"}) {
-      std::filesystem::remove(out.string() + suffix, ec);
+    if (out_exists) {
+      checkpoint(out);
+    }
+    for (const std::string_view suffix : kDatabaseFileSuffixes) {
+      if (!suffix.empty()) {  // OUT's side files; OUT itself is replaced by the rename
+        std::filesystem::remove(out.string() + std::string(suffix));
+      }
     }
     std::filesystem::rename(temp, out);
   } catch (const std::filesystem::filesystem_error& e) {
-    remove_quietly(temp);
+    remove_merge_leftovers(temp);
     throw StoreError(StoreErrorKind::bad_input,
                      "cannot write the merged database '" + out.string() + "': " + e.what());
   } catch (...) {
-    remove_quietly(temp);
+    remove_merge_leftovers(temp);
     throw;
   }
   return summary;

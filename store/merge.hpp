@@ -21,8 +21,10 @@ struct MergeSummary {
 // (wall time and version aside). The merged file is built beside OUT and renamed over it at the
 // end, so OUT is either the old file or the complete new one; merging the same inputs again
 // changes nothing (idempotent). Under the "worst" series policy, only each case's worst series is
-// kept. Throws StoreError (bad_input) naming the file for a missing, corrupt or foreign input,
-// mixed campaigns, conflicting rows, an unwritable OUT, or OUT listed among the inputs.
+// kept. OUT is locked for the merge (database_lock.hpp) and only read until the final rename: on any
+// failure it is left byte for byte as it was. Throws StoreError (bad_input) naming the file for a
+// missing, corrupt or foreign input, mixed campaigns, conflicting rows, an OUT that is locked, not a
+// regular file or a link (check_database_location), unwritable, or one of the inputs (by identity).
 MergeSummary merge_databases(const std::filesystem::path& out,
                              const std::vector<std::filesystem::path>& inputs);
 

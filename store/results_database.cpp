@@ -2,7 +2,6 @@
 #include "store/results_database.hpp"
 
 #include <cmath>
-#include <system_error>
 
 #include "store/criteria_columns.hpp"
 #include "store/database_file.hpp"
@@ -17,18 +16,12 @@ namespace {
 
 enum StatementIndex { kInsertRun = 0, kInsertSeries = 1, kDeleteSeries = 2 };
 
-// Removes PATH and its SQLite side files; throws StoreError when a file exists but cannot be removed.
-void remove_database_files(const std::filesystem::path& path) {
-  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
-    const std::filesystem::path file = path.string() + suffix;
-    std::error_code ec;
-    std::filesystem::remove(file, ec);
-    if (ec) {
-      throw StoreError(StoreErrorKind::bad_input,
-                       "cannot replace results database: removing '" + file.string() + "' failed: " +
-                           ec.message());
-    }
-  }
+// Checks what stands at PATH (database_file.hpp) and creates its directory when missing, so that
+// its lock file can be made.
+const std::filesystem::path& checked_location(const std::filesystem::path& path) {
+  check_database_location(path);
+  check_directory_writable(path);
+  return path;
 }
 
 // Returns the INSERT statement of the runs table.
@@ -76,9 +69,10 @@ std::size_t checked_sample_count(const engine::TimeSeries& series) {
 
 ResultsDatabase::ResultsDatabase(const std::filesystem::path& path, const CampaignRecord& campaign,
                                  OpenPolicy policy, std::string writer_version)
-    : conn_([&] {
-        check_directory_writable(path);
+    : lock_(checked_location(path), "ctvsim run"),
+      conn_([&] {
         if (policy == OpenPolicy::replace) {
+          check_replaceable(path);
           remove_database_files(path);
         }
         if (is_blank_database(path)) {

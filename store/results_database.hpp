@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/run_result.hpp"
+#include "store/database_lock.hpp"
 #include "store/records.hpp"
 #include "store/sqlite_handle.hpp"
 
@@ -18,7 +19,8 @@ namespace ctvsim::store {
 // What to do with a database that already exists.
 enum class OpenPolicy {
   resume,   // keep its runs; refuse it when it belongs to another campaign
-  replace   // delete it (and its -wal/-shm files) and start a new database
+  replace   // delete it (and its -wal/-shm files) and start a new database; only a ctvsim results
+            // database (of any campaign) or a blank file is replaced
 };
 
 // A results database opened for writing the runs of one campaign (WAL journal, prepared inserts).
@@ -27,9 +29,11 @@ class ResultsDatabase {
  public:
   // Opens or creates PATH for CAMPAIGN (its name, fingerprint, resolved JSON, seed, runs per case,
   // series policy and cases are written when the database is new; CAMPAIGN.created_utc is ignored).
-  // WRITER_VERSION is stamped on every run row. Throws StoreError (bad_input) naming PATH when the
-  // location is not writable, the file is not a ctvsim results database, or (policy resume) it
-  // holds another campaign's fingerprint. Nothing is written in those cases.
+  // WRITER_VERSION is stamped on every run row. The database's lock (database_lock.hpp) is held for
+  // the life of the object. Throws StoreError (bad_input) naming PATH when the location is not
+  // writable or not a regular file (check_database_location), another process holds the lock, the
+  // file is not a ctvsim results database, or (policy resume) it holds another campaign's
+  // fingerprint. Nothing is written or removed in those cases.
   ResultsDatabase(const std::filesystem::path& path, const CampaignRecord& campaign, OpenPolicy policy,
                   std::string writer_version);
 
@@ -60,6 +64,7 @@ class ResultsDatabase {
   void write_series(const engine::TimeSeries& series, int case_id, std::uint64_t seed);
   void maybe_write_series(const engine::RunResult& result, int case_id);
 
+  DatabaseLock lock_;                                    // before conn_: taken first, released last
   Connection conn_;
   CampaignRecord campaign_;
   std::string writer_version_;

@@ -1,7 +1,9 @@
 // RAII wrappers of SQLite's C API.
 #include "store/sqlite_handle.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <system_error>
 #include <utility>
 
 #include <sqlite3.h>
@@ -23,10 +25,35 @@ int open_flags(Connection::Mode mode) {
   return SQLITE_OPEN_READONLY;
 }
 
+// Returns PATH with every byte outside [A-Za-z0-9/._~-] percent-encoded, as a URI path needs.
+std::string uri_encoded(const std::string& path) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  std::string encoded;
+  for (const char ch : path) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (std::isalnum(byte) != 0 || ch == '/' || ch == '.' || ch == '_' || ch == '~' || ch == '-') {
+      encoded += ch;
+    } else {
+      encoded += '%';
+      encoded += kHex[byte >> 4];
+      encoded += kHex[byte & 0xf];
+    }
+  }
+  return encoded;
+}
+
 }  // namespace
 
+std::string read_only_uri(const std::filesystem::path& path) {
+  std::error_code ec;
+  const bool has_wal = std::filesystem::exists(path.string() + "-wal", ec);
+  return "file:" + uri_encoded(path.string()) + (has_wal ? "?mode=ro" : "?mode=ro&immutable=1");
+}
+
 Connection::Connection(const std::filesystem::path& path, Mode mode) : path_(path) {
-  const int rc = sqlite3_open_v2(path.c_str(), &db_, open_flags(mode) | SQLITE_OPEN_NOMUTEX, nullptr);
+  const std::string name = mode == Mode::read_only ? read_only_uri(path) : "file:" + uri_encoded(path.string());
+  const int rc =
+      sqlite3_open_v2(name.c_str(), &db_, open_flags(mode) | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX, nullptr);
   if (rc != SQLITE_OK) {
     std::string reason = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close_v2(db_);

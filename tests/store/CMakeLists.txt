@@ -1,4 +1,5 @@
 # Tests of store/: schema, writer, writer thread, readers, merge, series codec.
 ctvsim_add_doctest(test_store
-  SOURCES async_writer_test.cpp merge_test.cpp results_database_test.cpp series_codec_test.cpp
+  SOURCES async_writer_test.cpp database_file_test.cpp database_lock_test.cpp merge_test.cpp results_database_test.cpp series_codec_test.cpp
+          sqlite_handle_test.cpp
   LIBS ctvsim_store ctvsim_test_support TIMEOUT 120)

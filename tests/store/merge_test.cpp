@@ -1,6 +1,7 @@
 // Tests of store/merge.cpp: shards merge into the single-node database; refusals leave files intact.
 #include "store/merge.hpp"
 
+#include <algorithm>
 #include <fstream>
 
 #include <doctest/doctest.h>
@@ -100,7 +101,7 @@ TEST_CASE("mixed campaigns, conflicting runs, corrupt inputs and output-as-input
   CHECK(file_bytes(dir / "b.sqlite") == b_before);
 
   CHECK_THROWS_WITH_AS(merge_databases(dir / "out.sqlite", {dir / "out.sqlite"}),
-                       doctest::Contains("also listed as an input"), StoreError);
+                       doctest::Contains("is the input database"), StoreError);
   CHECK_THROWS_AS(merge_databases(dir / "out.sqlite", {}), StoreError);
 
   {
@@ -124,6 +125,38 @@ TEST_CASE("mixed campaigns, conflicting runs, corrupt inputs and output-as-input
                        doctest::Contains("different results"), StoreError);
   CHECK(dump_all(dir / "out.sqlite") == dump_all(dir / "a.sqlite"));
   CHECK(!std::filesystem::exists(dir / "out.sqlite.merging"));
+}
+
+TEST_CASE("a failed merge leaves an existing output (WAL mode, as a run leaves it) byte for byte as it was") {
+  const auto dir = fresh_directory("merge-byte-identical");
+  const auto campaign = make_campaign("fp-a", 1, 2, 4);
+  write_part(dir / "out.sqlite", campaign, 0, 2);  // written by the run's writer: WAL mode
+  write_part(dir / "other.sqlite", make_campaign("fp-b", 1, 2, 4), 1, 2);
+  {
+    std::ofstream junk(dir / "junk.sqlite", std::ios::binary);
+    junk << std::string(2048, 'x');
+  }
+  {
+    ResultsDatabase db(dir / "conflict.sqlite", campaign, OpenPolicy::resume, "v");
+    auto changed = make_result(make_key(campaign, 0, 0, 0));
+    changed.criteria.friction += 0.01;
+    const std::vector<engine::RunResult> rows{changed};
+    db.write_batch(rows);
+  }
+  const auto out_before = file_bytes(dir / "out.sqlite");
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) files.push_back(entry.path().filename());
+  std::sort(files.begin(), files.end());
+  // Hostile: another campaign, a corrupt input, conflicting rows, a missing input.
+  for (const char* input : {"other.sqlite", "junk.sqlite", "conflict.sqlite", "missing.sqlite"}) {
+    CAPTURE(input);
+    CHECK_THROWS_AS(merge_databases(dir / "out.sqlite", {dir / input}), StoreError);
+    CHECK(file_bytes(dir / "out.sqlite") == out_before);
+    std::vector<std::string> now;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) now.push_back(entry.path().filename());
+    std::sort(now.begin(), now.end());
+    CHECK(now == files);  // no -wal, -shm, .merging or lock file left
+  }
 }
 
 }  // namespace ctvsim::store

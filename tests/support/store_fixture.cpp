@@ -14,6 +14,7 @@
 
 #include <sqlite3.h>
 
+#include "store/results_database.hpp"
 #include "store/sqlite_handle.hpp"
 
 namespace ctvsim::store::testing {
@@ -214,6 +215,19 @@ void wait_for_committed_runs(const std::filesystem::path& db, long long rows, in
 std::vector<char> file_bytes(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   return std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void write_every_run(const std::filesystem::path& path, const CampaignRecord& campaign, bool with_series) {
+  ResultsDatabase db(path, campaign, OpenPolicy::resume, "0.1.0-test");
+  std::vector<engine::RunResult> results;
+  for (const auto& c : campaign.cases) {
+    for (int seed = 0; seed < campaign.runs_per_case; ++seed) {
+      results.push_back(
+          make_result(make_key(campaign, c.sea_state_index, c.heading_index, static_cast<std::uint64_t>(seed)),
+                      with_series));
+    }
+  }
+  db.write_batch(results);
 }
 
 std::filesystem::path fresh_directory(const std::string& name) {

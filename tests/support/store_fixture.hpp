@@ -22,6 +22,10 @@ engine::RunResult make_result(const engine::JobKey& key, bool with_series = fals
 // Returns the key of run SEED of case (SEA_STATE, HEADING) of CAMPAIGN.
 engine::JobKey make_key(const CampaignRecord& campaign, int sea_state, int heading, std::uint64_t seed);
 
+// Writes every run of CAMPAIGN (make_result, with series when WITH_SERIES) to the database PATH,
+// created or resumed, and closes it (its WAL folded in: no -wal file is left).
+void write_every_run(const std::filesystem::path& path, const CampaignRecord& campaign, bool with_series = false);
+
 // Returns every row of TABLE in DB ordered by its primary key, one string per row, doubles as exact
 // bit patterns, leaving out the columns named in EXCLUDED.
 std::vector<std::string> dump_table(const std::filesystem::path& db, const std::string& table,
