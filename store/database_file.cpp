@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <string>
+#include <string_view>
 #include <system_error>
 
 #include "store/schema.hpp"
@@ -130,8 +131,13 @@ void check_database_location(const std::filesystem::path& path) {
         status.type() == std::filesystem::file_type::regular) {
       continue;
     }
-    std::string message = "results database '" + path.string() + "': '" + file.string() + "' is " +
-                          (ec ? "unreadable (" + ec.message() + ")" : file_kind(status));
+    std::string message;
+    if (!std::string_view(suffix).empty()) {
+      message.append("'").append(file.string()).append("', a side file of ");
+    }
+    message.append("results database '").append(path.string()).append("'");
+    message.append(std::string_view(suffix).empty() ? " is " : ", is ");
+    message.append(ec ? "unreadable (" + ec.message() + ")" : file_kind(status));
     if (status.type() == std::filesystem::file_type::symlink) {
       message += " (to '" + std::filesystem::read_symlink(file, ec).string() +
                  "'); ctvsim writes a database only at its own path: name the target itself";

@@ -12,8 +12,7 @@ namespace ctvsim::store {
 // Why a lock file and flock: the kernel releases the lock when the holder dies, however it dies
 // (kill -9 included), so there is no stale lock to clean up; the file can be read by the process
 // that is refused, to name the holder; and it is separate from SQLite's own locks, which in WAL mode
-// must stay shared so that `ctvsim report` can read while a run writes. Linux's NFS client maps
-// flock onto NFS locks, so the lock also holds between the nodes of a cluster sharing the database.
+// must stay shared so that `ctvsim report` can read while a run writes.
 class DatabaseLock {
  public:
   // Takes the lock of PATH for HOLDER (e.g. "ctvsim run"); throws StoreError (bad_input) naming the

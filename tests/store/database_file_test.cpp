@@ -136,7 +136,7 @@ TEST_CASE("a FIFO, a device node, a socket or a link at a database path is refus
       {"fifo.sqlite", "is a FIFO"},          {"null.sqlite", "is a character device"},
       {"socket.sqlite", "is a socket"},      {"link-db.sqlite", "is a symbolic link"},
       {"link-text.sqlite", "is a symbolic link"}, {"link-dangling.sqlite", "is a symbolic link"},
-      {"side.sqlite", "side.sqlite-wal' is a FIFO"}};
+      {"side.sqlite", "side.sqlite-wal', a side file of results database"}};
   for (const auto& [name, why] : cases) {
     if (name == "null.sqlite" && !root) continue;
     CAPTURE(name);
