@@ -12,6 +12,33 @@
 
 namespace ctvsim::store {
 
+namespace {
+
+// How many characters of a TEXT cell a message quotes.
+constexpr std::size_t kQuotedCharacters = 40;
+
+// Returns the TEXT or BLOB cell I of QUERY as a message shows it: TEXT quoted (at most
+// kQuotedCharacters, bytes outside printable ASCII as \xNN), a BLOB by its size.
+std::string cell_text(const Statement& query, int i) {
+  if (query.column_type(i) == Statement::ColumnType::blob) {
+    return "a BLOB of " + std::to_string(query.column_blob(i).size()) + " bytes";
+  }
+  static constexpr char kHex[] = "0123456789abcdef";
+  const std::string text = query.column_text(i);
+  std::string shown = "'";
+  for (std::size_t k = 0; k < text.size() && k < kQuotedCharacters; ++k) {
+    const auto byte = static_cast<unsigned char>(text[k]);
+    if (byte >= 0x20 && byte < 0x7f) {
+      shown += text[k];
+    } else {
+      shown += std::string("\\x") + kHex[byte >> 4] + kHex[byte & 0xf];
+    }
+  }
+  return shown + (text.size() > kQuotedCharacters ? "...'" : "'");
+}
+
+}  // namespace
+
 CampaignRecord read_campaign(const std::filesystem::path& db) {
   Connection conn = open_results_database(db, Connection::Mode::read_only);
   return load_campaign_record(conn);
@@ -52,6 +79,10 @@ std::vector<StoredRun> read_runs(const std::filesystem::path& db) {
     run.failure_time_s = query.column_is_null(4) ? 0.0 : query.column_real(4);
     int index = 5;
     for (const auto& column : kCriteriaColumns) {
+      const auto type = query.column_type(index);
+      if ((type == Statement::ColumnType::text || type == Statement::ColumnType::blob) && run.corrupt_reason.empty()) {
+        run.corrupt_reason = std::string(column.name) + " is " + cell_text(query, index) + ", not a number";
+      }
       if (column.real != nullptr) {
         run.criteria.*column.real = query.column_real(index);
       } else {

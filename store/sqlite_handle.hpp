@@ -66,6 +66,10 @@ class Statement {
   std::vector<unsigned char> column_blob(int i) const;
   // Returns whether column I is NULL.
   bool column_is_null(int i) const;
+  // The storage class of a column value (a damaged row may hold TEXT or a BLOB where a number belongs).
+  enum class ColumnType { integer, real, text, blob, null };
+  // Returns the storage class of column I.
+  ColumnType column_type(int i) const;
 
  private:
   [[noreturn]] void fail(int rc, std::string_view what) const;

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "store/output_file.hpp"
 #include "store/store_error.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/report/case_summary.hpp"
@@ -57,6 +58,7 @@ std::optional<report::SeriesToPlot> series_to_plot(const ReportOptions& o, const
 int run_report(const ReportOptions& o) {
   report::ReportInput input;
   try {
+    store::refuse_output_that_is_input(o.plots, "--plots", {{"the results database", o.db}});
     input = report::load_report_input(o.db);
   } catch (const store::StoreError& e) {
     std::fprintf(stderr, "ctvsim report: %s\n", e.what());
@@ -102,6 +104,15 @@ int run_report(const ReportOptions& o) {
     text = report::report_table(summary);
   }
   std::fputs(text.c_str(), stdout);
+  // A damaged row is named and skipped, not fatal; exit 1 says that the report is not of every run.
+  for (const report::CorruptRun& run : summary.corrupt_runs) {
+    std::fprintf(stderr, "ctvsim report: %s: skipped the corrupt run of case %d, seed %llu: %s\n", o.db.c_str(),
+                 run.case_id, static_cast<unsigned long long>(run.seed), run.reason.c_str());
+  }
+  if (!summary.corrupt_runs.empty()) {
+    std::fprintf(stderr, "ctvsim report: %zu corrupt run(s) left out of the statistics\n", summary.corrupt_runs.size());
+    return kExitRunsFailed;
+  }
   return kExitDone;
 }
 

@@ -79,7 +79,7 @@ std::vector<double> case_values(const ReportInput& input, int case_id, const std
 }
 
 ReportSummary summarise_report(const ReportInput& input) {
-  ReportSummary summary{input.campaign_name, input.fingerprint, {}};
+  ReportSummary summary{input.campaign_name, input.fingerprint, {}, input.corrupt_runs};
   std::map<int, std::size_t> index_of_case;
   for (const ReportCase& c : input.cases) {
     index_of_case[c.case_id] = summary.cases.size();

@@ -36,6 +36,7 @@ struct ReportSummary {
   std::string campaign_name;
   std::string fingerprint;
   std::vector<CaseSummary> cases;
+  std::vector<CorruptRun> corrupt_runs;  // stored runs left out of the statistics
 };
 
 // The kind of a run's failure REASON: the text with each number written as '#', so that runs failing

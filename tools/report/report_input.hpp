@@ -29,6 +29,14 @@ struct ReportRun {
   bool has_series = false;               // a time series is stored for this run
 };
 
+// A stored run that cannot be used (a criterion that is not a number): left out of the statistics,
+// named and counted in the report.
+struct CorruptRun {
+  int case_id = 0;
+  std::uint64_t seed = 0;
+  std::string reason;
+};
+
 // Everything the statistics, tables and plots are computed from.
 struct ReportInput {
   std::string campaign_name;
@@ -36,6 +44,7 @@ struct ReportInput {
   engine::CriteriaSpec limits;           // slip threshold and the criteria limits of the campaign
   std::vector<ReportCase> cases;         // in case_id order
   std::vector<ReportRun> runs;           // ordered by (case_id, seed)
+  std::vector<CorruptRun> corrupt_runs;  // stored rows left out of runs, ordered by (case_id, seed)
 };
 
 }  // namespace ctvsim::report

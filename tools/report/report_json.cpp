@@ -82,6 +82,11 @@ std::string report_json(const ReportSummary& summary) {
     cases.push_back(j);
   }
   root["cases"] = cases;
+  Json corrupt = Json::array();
+  for (const CorruptRun& run : summary.corrupt_runs) {
+    corrupt.push_back(Json{{"case_id", run.case_id}, {"seed", run.seed}, {"reason", run.reason}});
+  }
+  root["corrupt_runs"] = corrupt;
   return root.dump(2) + "\n";
 }
 

@@ -71,6 +71,19 @@ std::string csv_number(double value, DisplayUnit unit) {
   return std::isfinite(value) ? fmt::format("{}", value * display_factor(unit)) : std::string();
 }
 
+// Returns the sentence that counts and names the corrupt runs of SUMMARY left out ("" when none).
+std::string corrupt_runs_sentence(const ReportSummary& summary) {
+  if (summary.corrupt_runs.empty()) {
+    return {};
+  }
+  std::string out = fmt::format("{} corrupt run(s) left out of the statistics:", summary.corrupt_runs.size());
+  for (const CorruptRun& run : summary.corrupt_runs) {
+    out += fmt::format(" case {} seed {} ({});", run.case_id, run.seed, run.reason);
+  }
+  out.back() = '.';
+  return out + "\n";
+}
+
 }  // namespace
 
 std::vector<std::string> failure_lines(const ReportSummary& summary) {
@@ -105,7 +118,8 @@ std::string report_table(const ReportSummary& summary) {
     }
   }
   std::string out = fmt::format("Campaign {} (fingerprint {})\n", summary.campaign_name, summary.fingerprint);
-  out += "Friction and lateral criteria in % (lateral: of the bollard pull); pass: mean <= limit.\n\n";
+  out += "Friction and lateral criteria in % (lateral: of the bollard pull); pass: mean <= limit.\n";
+  out += corrupt_runs_sentence(summary) + "\n";
   auto append_row = [&](const std::vector<std::string>& row) {
     for (std::size_t i = 0; i < row.size(); ++i) {
       // Text columns left-aligned, numbers right-aligned.
@@ -166,6 +180,10 @@ std::string report_markdown(const ReportSummary& summary) {
                                 "in % (lateral: of the bollard pull); a criterion passes when its mean over the "
                                 "runs is at most its limit.\n",
                                 summary.campaign_name, summary.fingerprint);
+  if (!summary.corrupt_runs.empty()) {
+    out += '\n';
+    out += corrupt_runs_sentence(summary);
+  }
   int current_sea_state = -1;
   for (const CaseSummary& c : summary.cases) {
     if (c.case_info.sea_state_index != current_sea_state) {

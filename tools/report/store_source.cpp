@@ -61,6 +61,10 @@ ReportInput load_report_input(const std::filesystem::path& db) {
     input.cases.push_back(rc);
   }
   for (const store::StoredRun& r : store::read_runs(db)) {
+    if (!r.corrupt_reason.empty()) {
+      input.corrupt_runs.push_back(CorruptRun{r.case_id, r.key.run_seed, r.corrupt_reason});
+      continue;
+    }
     input.runs.push_back(ReportRun{r.case_id, r.key.run_seed, r.status, r.failure_reason, r.criteria, r.has_series});
   }
   return input;

@@ -17,8 +17,9 @@ namespace ctvsim::report {
 // std::invalid_argument when the text is not JSON or a present key is not a positive number.
 engine::CriteriaSpec criteria_limits_from_json(const std::string& resolved_json);
 
-// The campaign, its cases and every run of database DB (opened read-only); throws store::StoreError
-// when DB is missing, not a ctvsim results database or of a newer schema.
+// The campaign, its cases and every run of database DB (opened read-only), a run whose criterion
+// is not a number set apart in corrupt_runs; throws store::StoreError when DB is missing, not a
+// ctvsim results database or of a newer schema.
 ReportInput load_report_input(const std::filesystem::path& db);
 
 // The stored time series of run (CASE_ID, SEED) of DB, or nothing when none is stored.

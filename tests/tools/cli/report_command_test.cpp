@@ -3,6 +3,7 @@
 // `ctvsim hydro rao|irf --plot`, drawn by the same tools/report figures.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -300,5 +301,87 @@ TEST_CASE("ctvsim hydro rao --plot and irf --plot draw with the report's figures
     return h;
   };
   CHECK(png_height(read_text(dir / "rao.png")) > 2 * png_height(read_text(dir / "heave.png")));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("ctvsim report: a criterion cell that is not a number is a corrupt run: named, left out, counted, exit 1") {
+  const fs::path dir = make_temp_dir();
+  write_database(dir / "results.sqlite");
+  {
+    // Hostile: text in a REAL criterion, a BLOB in another, text in an INTEGER count.
+    store::Connection conn(dir / "results.sqlite", store::Connection::Mode::read_write);
+    conn.exec("UPDATE runs SET friction = 'abc' WHERE case_id = 0 AND seed = 2; "
+              "UPDATE runs SET roll_rms_deg = x'00ff' WHERE case_id = 1 AND seed = 0; "
+              "UPDATE runs SET slip_events = 'many' WHERE case_id = 1 AND seed = 1;");
+  }
+  const Outcome json = run_ctvsim("report results.sqlite --format json", dir);
+  INFO(json.err);
+  CHECK(json.exit_code == 1);
+  const auto j = nlohmann::json::parse(json.out);
+  REQUIRE(j["corrupt_runs"].size() == 3);
+  CHECK(j["corrupt_runs"][0]["case_id"] == 0);
+  CHECK(j["corrupt_runs"][0]["seed"] == 2);
+  CHECK(j["corrupt_runs"][0]["reason"] == "friction is 'abc', not a number");
+  CHECK(j["cases"][0]["runs"] == 4);
+  CHECK(j["cases"][1]["runs"] == 3);
+  CHECK(json.err.find("skipped the corrupt run of case 0, seed 2: friction is 'abc', not a number") !=
+        std::string::npos);
+  CHECK(json.err.find("skipped the corrupt run of case 1, seed 1: slip_events is 'many', not a number") !=
+        std::string::npos);
+  CHECK(j["corrupt_runs"][1]["reason"] == "roll_rms_deg is a BLOB of 2 bytes, not a number");
+  CHECK(json.err.find("3 corrupt run(s) left out of the statistics") != std::string::npos);
+  for (const char* format : {"table", "markdown", "csv"}) {
+    CAPTURE(format);
+    const Outcome o = run_ctvsim(std::string("report results.sqlite --format ") + format, dir);
+    CHECK(o.exit_code == 1);
+    CHECK(o.err.find("3 corrupt run(s)") != std::string::npos);
+    if (std::string(format) != "csv") {
+      CHECK(o.out.find("3 corrupt run(s) left out of the statistics: case 0 seed 2 (friction is 'abc', not a number);") !=
+            std::string::npos);
+    }
+  }
+  const Outcome plots = run_ctvsim("report results.sqlite --plots plots", dir);
+  CHECK(plots.exit_code == 1);
+  CHECK(fs::exists(dir / "plots" / "index.html"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("ctvsim report: a database in a read-only directory is reported, no file created; refusals leave none") {
+  const fs::path dir = make_temp_dir();
+  fs::create_directory(dir / "ro");
+  write_database(dir / "ro" / "results.sqlite");
+  std::ofstream(dir / "ro" / "notes.sqlite") << "notes\n";
+  {
+    store::Connection other(dir / "ro" / "photos.sqlite", store::Connection::Mode::create);
+    other.exec("PRAGMA journal_mode = WAL; CREATE TABLE photos (id INTEGER PRIMARY KEY, jpeg BLOB)");
+  }
+  const auto listing = [&dir] {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir / "ro")) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::vector<std::string> files = {"notes.sqlite", "photos.sqlite", "results.sqlite"};
+  REQUIRE(listing() == files);
+  fs::permissions(dir / "ro", fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                                  fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  // What this proves: the report reads the database without creating any file beside it (no -wal,
+  // no -shm, even as root, whom mode 0555 does not stop), which is what a read-only directory needs.
+  const Outcome o = run_ctvsim("report ro/results.sqlite --format json", dir);
+  INFO(o.err);
+  CHECK(o.exit_code == 0);
+  CHECK(nlohmann::json::parse(o.out)["cases"].size() == 2);
+  CHECK(listing() == files);
+  // Hostile: a text file, another application's SQLite file (WAL mode), the database as --plots.
+  for (const char* args : {"report ro/notes.sqlite", "report ro/photos.sqlite",
+                           "report ro/results.sqlite --plots ro/results.sqlite"}) {
+    CAPTURE(args);
+    const Outcome refused = run_ctvsim(args, dir);
+    CHECK(refused.exit_code == 2);
+    CHECK(listing() == files);
+  }
+  CHECK(run_ctvsim("report ro/results.sqlite --plots ro/results.sqlite", dir).err.find(
+            "an output never replaces an input") != std::string::npos);
+  fs::permissions(dir / "ro", fs::perms::owner_all);
   fs::remove_all(dir);
 }
