@@ -7,6 +7,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -15,6 +17,8 @@
 #include "engine/ode_runtime.hpp"
 #include "engine/run.hpp"
 #include "physics/hydro/dof.hpp"
+#include "store/output_file.hpp"
+#include "store/store_error.hpp"
 #include "tools/campaign/campaign_reader.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/report/slip_events_plot.hpp"
@@ -101,6 +105,31 @@ nlohmann::ordered_json result_json(const engine::RunResult& r) {
   return j;
 }
 
+// The file name stem of the slip-events figure in the --plot directory (STEM.png and STEM.svg).
+constexpr const char* kSlipEventsStem = "slip_events";
+
+// Returns every file CAMPAIGN was read from: the campaign, vessel and landing files and the files of
+// its hydrodynamic databases (every PREFIX.* file of each prefix).
+std::vector<store::CommandInput> campaign_inputs(const scheduler::Campaign& campaign) {
+  std::vector<store::CommandInput> inputs{{"the campaign file", campaign.source_file},
+                                          {"the vessel file", campaign.vessel.source_file},
+                                          {"the landing file", campaign.landing.source_file}};
+  for (const std::filesystem::path& prefix : {campaign.vessel.hydro.prefix, campaign.vessel.hydro.drift_prefix}) {
+    if (prefix.empty()) {
+      continue;
+    }
+    const std::filesystem::path dir = prefix.parent_path().empty() ? "." : prefix.parent_path();
+    const std::string start = prefix.filename().string() + ".";
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+      if (entry.path().filename().string().starts_with(start)) {
+        inputs.push_back({"a file of the hydrodynamic database", entry.path()});
+      }
+    }
+  }
+  return inputs;
+}
+
 // Writes SERIES as CSV to PATH. @throws std::runtime_error when the file cannot be written.
 void write_series_csv(const engine::TimeSeries& s, const std::string& path) {
   std::ofstream out(path);
@@ -140,6 +169,19 @@ int simulate(const SimulateOptions& options) {
   }
   if (!std::isfinite(options.heading_deg) || options.seed < 0) {
     std::fprintf(stderr, "ctvsim simulate: --heading must be finite and --seed >= 0\n");
+    return kExitBadInput;
+  }
+  try {
+    const std::vector<store::CommandInput> read = campaign_inputs(campaign);
+    store::refuse_output_that_is_input(options.out, "--out", read);
+    if (!options.plot_dir.empty()) {
+      for (const char* extension : {".png", ".svg"}) {
+        store::refuse_output_that_is_input(std::filesystem::path(options.plot_dir) / (kSlipEventsStem + std::string(extension)),
+                                           "--plot", read);
+      }
+    }
+  } catch (const store::StoreError& e) {
+    std::fprintf(stderr, "ctvsim simulate: %s; nothing was run\n", e.what());
     return kExitBadInput;
   }
   engine::CaseInputs inputs;
@@ -199,7 +241,7 @@ int simulate(const SimulateOptions& options) {
                     options.seed, campaign.name),
         campaign.criteria.slip_threshold_m, campaign.criteria.slip_min_stick_s,
         campaign.landing.contact.mu_static, campaign.landing.contact.mu_dynamic, from_s, to_s};
-    report::write_slip_events_plot(*result.series, spec, options.plot_dir, "slip_events");
+    report::write_slip_events_plot(*result.series, spec, options.plot_dir, kSlipEventsStem);
   }
   nlohmann::ordered_json out = result_json(result);
   out["radiation"] = radiation_json(model.radiation_fidelity());

@@ -1,5 +1,6 @@
 // Tests of tools/cli/command_simulate.cpp through the built ctvsim executable: one run's criteria
-// with its Coulomb diagnostics, the slip-events figure, and a bad figure window refused before running.
+// with its Coulomb diagnostics, the slip-events figure, a bad figure window refused before running,
+// and an output that is one of the run's inputs refused, the input untouched.
 #include <sys/wait.h>
 
 #include <cstdlib>
@@ -7,6 +8,8 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
@@ -86,6 +89,76 @@ TEST_CASE("simulate: a figure window outside the analysed window exits 2, names 
     CHECK(outcome.err.find("nothing was run") != std::string::npos);
     CHECK(outcome.out.empty());
     CHECK_FALSE(fs::exists(dir / "plot"));
+  }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("simulate: --out or --plot naming one of the run's inputs exits 2 and leaves the input as it was") {
+  const fs::path sphere = fs::path(CTVSIM_VALIDATION_DIR) / "wamit" / "Sphere";
+  if (!fs::exists(sphere / "sphere.1")) {
+    MESSAGE("skipped: the validation data (wamit/Sphere) is not there");
+    return;
+  }
+  // Private copies of every input: a failing guard overwrites these, never the repository's files.
+  const fs::path dir = make_temp_dir();
+  fs::create_directory(dir / "hydro");
+  for (const auto& entry : fs::directory_iterator(sphere)) {
+    fs::copy_file(entry.path(), dir / "hydro" / entry.path().filename());
+    fs::permissions(dir / "hydro" / entry.path().filename(), fs::perms::owner_read | fs::perms::owner_write);
+  }
+  fs::copy_file(fs::path(CTVSIM_SOURCE_DIR) / "campaigns" / "landings" / "monopile6.json", dir / "landing.json");
+  std::ofstream(dir / "vessel.json") << nlohmann::json{
+      {"schema", "ctvsim.vessel/1"},
+      {"name", "sphere-ctv"},
+      {"hydro", {{"database", "hydro/sphere"}, {"body", 1}, {"infinite_frequency", "file"}}},
+      {"mass_t", 261.364 * 1.025},
+      {"centre_of_gravity_m", {0.0, 0.0, -1.0}},
+      {"radii_of_gyration_m", {3.0, 3.0, 3.0}},
+      {"free_dofs", {"surge", "heave", "roll", "pitch"}},
+      {"damping", {{"quadratic", {{"roll", 1.5e6}}}}},
+      {"propulsion", {{"bollard_pull_t", 5.0}, {"propellers_m", {{-4.0, 1.0, -1.0}, {-4.0, -1.0, -1.0}}}}},
+      {"fender", {{"position_m", {5.3, 0.0, 0.5}}, {"width_m", 1.6}, {"radius_m", 0.3}}}}.dump(2);
+  std::ofstream(dir / "c.json") << nlohmann::json{
+      {"schema", "ctvsim.campaign/1"},
+      {"name", "sphere"},
+      {"seed", 7},
+      {"site", {{"water_depth_m", 50.0}, {"water_density_kg_m3", 1025.0}, {"gravity_m_s2", 9.81}}},
+      {"vessel", "vessel.json"},
+      {"landing", "landing.json"},
+      {"sea_states", {{{"hs_m", 1.0}, {"tp_s", 9.0}, {"gamma", 3.3}}}},
+      {"headings_deg", {180}},
+      {"runs_per_case", 1},
+      {"simulation", {{"duration_s", 20}, {"ramp_s", 10}, {"dt_s", 0.01}}},
+      {"waves", {{"directions", 1}}},
+      {"output", {{"database", "c.sqlite"}}}}.dump(2);
+  fs::create_symlink(dir / "c.json", dir / "link.json");
+  fs::create_directory(dir / "plot");
+  fs::create_symlink(dir / "vessel.json", dir / "plot" / "slip_events.svg");
+  const auto bytes = [](const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string campaign = "'" + (dir / "c.json").string() + "' --heading 180 --seed 1 ";
+  // Hostile: the campaign, vessel, landing and two hydrodynamic files as --out; the campaign through
+  // another spelling and through a link; a --plot folder whose figure file is a link to the vessel file.
+  const std::vector<std::pair<std::string, fs::path>> cases = {
+      {"--out '" + (dir / "c.json").string() + "'", dir / "c.json"},
+      {"--out '" + (dir / "vessel.json").string() + "'", dir / "vessel.json"},
+      {"--out '" + (dir / "landing.json").string() + "'", dir / "landing.json"},
+      {"--out '" + (dir / "hydro" / "sphere.1").string() + "'", dir / "hydro" / "sphere.1"},
+      {"--out '" + (dir / "hydro" / "sphere.hst").string() + "'", dir / "hydro" / "sphere.hst"},
+      {"--out '" + (dir / "hydro" / ".." / "c.json").string() + "'", dir / "c.json"},
+      {"--out '" + (dir / "link.json").string() + "'", dir / "c.json"},
+      {"--plot '" + (dir / "plot").string() + "'", dir / "vessel.json"}};
+  for (const auto& [option, input] : cases) {
+    CAPTURE(option);
+    const std::string before = bytes(input);
+    const SimulateOutcome outcome = simulate(campaign + option, dir);
+    CHECK(outcome.exit_code == 2);
+    CHECK(outcome.err.find("an output never replaces an input") != std::string::npos);
+    CHECK(outcome.err.find(input.filename().string()) != std::string::npos);
+    CHECK(outcome.out.empty());
+    CHECK(bytes(input) == before);
   }
   fs::remove_all(dir);
 }
