@@ -2,8 +2,9 @@
 // on the validation data's WAMIT sphere (and on a shortened demo once its databases exist): 1 and 2
 // threads give identical rows; kill -9 then resume equals an uninterrupted run; three shards
 // (--shard, Slurm and Kubernetes variables) merged with `ctvsim merge` equal one node; bad inputs,
-// a case whose Model cannot be built among them, exit 2 and change nothing; the early stop keeps
-// each case's first prefix that meets its targets.
+// a case whose Model cannot be built among them, exit 2 and change nothing; --new and merge replace
+// only a ctvsim database, never a FIFO, a device node or a link; a second run on a database in use
+// exits 2 naming the first; the early stop keeps each case's first prefix that meets its targets.
 #include <algorithm>
 #include <cmath>
 #include <csignal>
@@ -15,6 +16,10 @@
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "scheduler/campaign.hpp"
 #include "scheduler/student_t.hpp"
@@ -239,6 +244,95 @@ TEST_CASE("ctvsim run and merge: bad inputs exit 2 and change nothing") {
   // --new replaces a database of another campaign.
   CHECK(finished(ctvsim({"run", other.string(), "--db", db.string(), "--new", "--quiet"})));
   CHECK(store::read_runs(db).size() == 3);
+}
+
+TEST_CASE("ctvsim run --new and merge replace only a ctvsim database; a FIFO, a device node or a link is refused") {
+  if (!sphere_ready()) {
+    MESSAGE("skipped: the validation data (wamit/Sphere) is not there");
+    return;
+  }
+  const auto dir = fresh_directory("cli-not-ours");
+  const auto campaign = sphere_campaign(dir, 1, 2);
+  const auto db = dir / "a.sqlite";
+  REQUIRE(finished(ctvsim({"run", campaign.string(), "--db", db.string(), "--quiet"})));
+  std::ofstream(dir / "notes.txt") << "three hours of notes\n";
+  std::filesystem::create_directory(dir / "empty");
+  REQUIRE(::mkfifo((dir / "fifo.sqlite").c_str(), 0644) == 0);
+  const bool root = ::geteuid() == 0;
+  if (root) {
+    REQUIRE(::mknod((dir / "null.sqlite").c_str(), S_IFCHR | 0666, ::makedev(1, 3)) == 0);
+  }
+  std::filesystem::create_symlink(db, dir / "link.sqlite");
+  const auto db_before = file_bytes(db);
+  // Hostile at --db with --new: the campaign file itself, its vessel file, a text file, an empty
+  // directory; at --db with and without --new and as merge's OUT: a FIFO (must not hang), a character
+  // device, a link to a ctvsim database.
+  const std::vector<std::filesystem::path> not_databases = {campaign, dir / "sphere-vessel.json", dir / "notes.txt",
+                                                            dir / "empty"};
+  for (const auto& path : not_databases) {
+    CAPTURE(path);
+    const auto type = std::filesystem::symlink_status(path).type();
+    const auto before = std::filesystem::is_regular_file(path) ? file_bytes(path) : std::vector<char>{};
+    const auto err = dir / "stderr.txt";
+    CHECK(wait_exit(spawn_process(CTVSIM_CLI, {"run", campaign.string(), "--db", path.string(), "--new", "--quiet"}, {},
+                                  "/dev/null", err.string())) == 2);
+    CHECK(read_text(err).find(path.filename().string()) != std::string::npos);
+    CHECK(std::filesystem::symlink_status(path).type() == type);
+    if (type == std::filesystem::file_type::regular) {
+      CHECK(file_bytes(path) == before);
+    }
+  }
+  std::vector<std::filesystem::path> not_regular = {dir / "fifo.sqlite", dir / "link.sqlite"};
+  if (root) {
+    not_regular.push_back(dir / "null.sqlite");
+  }
+  for (const auto& path : not_regular) {
+    CAPTURE(path);
+    const auto type = std::filesystem::symlink_status(path).type();
+    CHECK(ctvsim({"run", campaign.string(), "--db", path.string(), "--quiet"}) == 2);
+    CHECK(ctvsim({"run", campaign.string(), "--db", path.string(), "--new", "--quiet"}) == 2);
+    CHECK(ctvsim({"merge", path.string(), db.string()}) == 2);
+    CHECK(std::filesystem::symlink_status(path).type() == type);
+  }
+  CHECK(file_bytes(db) == db_before);
+  CHECK(std::filesystem::exists(dir / "empty"));
+}
+
+TEST_CASE("two runs on one database: the second exits 2 naming the first's PID; --new and merge change nothing") {
+  if (!sphere_ready()) {
+    MESSAGE("skipped: the validation data (wamit/Sphere) is not there");
+    return;
+  }
+  const auto dir = fresh_directory("cli-lock");
+  const auto campaign = sphere_campaign(dir, 1, 4);
+  const auto db = dir / "a.sqlite";
+  const auto lock_file = db.string() + ".ctvsim-lock";
+  const pid_t first = spawn_ctvsim({"run", campaign.string(), "--db", db.string(), "--threads", "1", "--quiet"});
+  // Wait (no time limit of its own: ctest's timeout ends a hung test) until the first run holds the
+  // lock, then stop it there, so that the second runs surely meet it however fast the first is.
+  const std::string holder = "pid " + std::to_string(first) + " on host ";
+  while (read_text(lock_file).find(holder) == std::string::npos) {
+    REQUIRE(::waitpid(first, nullptr, WNOHANG) == 0);
+    ::usleep(10000);
+  }
+  REQUIRE(::kill(first, SIGSTOP) == 0);
+  const auto db_before = file_bytes(db);
+  const auto err = dir / "stderr.txt";
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"run", campaign.string(), "--db", db.string(), "--quiet"},
+        std::vector<std::string>{"run", campaign.string(), "--db", db.string(), "--new", "--quiet"},
+        std::vector<std::string>{"merge", db.string(), (dir / "other.sqlite").string()}}) {
+    CAPTURE(args[0]);
+    CHECK(wait_exit(spawn_process(CTVSIM_CLI, args, {}, "/dev/null", err.string())) == 2);
+    const std::string message = read_text(err);
+    CAPTURE(message);
+    CHECK(message.find("is in use by ctvsim run, " + holder) != std::string::npos);
+    CHECK(file_bytes(db) == db_before);
+  }
+  REQUIRE(::kill(first, SIGCONT) == 0);
+  CHECK(finished(wait_exit(first)));
+  CHECK(store::read_runs(db).size() == 4);
+  CHECK(!std::filesystem::exists(lock_file));
 }
 
 TEST_CASE("ctvsim run: a case whose Model cannot be built is bad input: exit 2, the case named, nothing written") {
