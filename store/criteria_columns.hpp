@@ -12,6 +12,8 @@ struct CriteriaColumn {
   const char* name;
   double engine::RunCriteria::*real = nullptr;   // set for REAL columns
   int engine::RunCriteria::*count = nullptr;     // set for INTEGER columns
+  bool unmeasured_allowed = false;               // NULL in an ok run means "not measured" (a column a
+                                                 // schema migration added: the older runs keep NULL)
 };
 
 // Every RunCriteria field, in declaration order (the runs table's column order; the columns added by
@@ -37,8 +39,8 @@ inline constexpr std::array<CriteriaColumn, 22> kCriteriaColumns{{
     {"yaw_reaction_rms_N_m", &engine::RunCriteria::yaw_reaction_rms_N_m, nullptr},
     {"energy_cut_frequency", &engine::RunCriteria::energy_cut_frequency, nullptr},
     {"energy_cut_direction", &engine::RunCriteria::energy_cut_direction, nullptr},
-    {"coulomb_slide_breach", &engine::RunCriteria::coulomb_slide_breach, nullptr},
-    {"coulomb_stick_breach", &engine::RunCriteria::coulomb_stick_breach, nullptr},
+    {"coulomb_slide_breach", &engine::RunCriteria::coulomb_slide_breach, nullptr, true},
+    {"coulomb_stick_breach", &engine::RunCriteria::coulomb_stick_breach, nullptr, true},
 }};
 
 }  // namespace ctvsim::store

@@ -37,6 +37,26 @@ std::string cell_text(const Statement& query, int i) {
   return shown + (text.size() > kQuotedCharacters ? "...'" : "'");
 }
 
+// Returns why the criterion cell I (of COLUMN) of QUERY's row cannot be used, or "" when it can: TEXT
+// or a BLOB; in an ok run (OK), also infinity, and NULL unless the column allows "not measured".
+std::string cell_defect(const Statement& query, int i, const CriteriaColumn& column, bool ok) {
+  const std::string name(column.name);
+  switch (query.column_type(i)) {
+    case Statement::ColumnType::text:
+    case Statement::ColumnType::blob:
+      return name + " is " + cell_text(query, i) + ", not a number";
+    case Statement::ColumnType::real:
+      return ok && !std::isfinite(query.column_real(i)) ? name + " is " + std::to_string(query.column_real(i)) +
+                                                              " in an ok run, not a finite number"
+                                                        : std::string();
+    case Statement::ColumnType::null:
+      return ok && !column.unmeasured_allowed ? name + " is NULL in an ok run" : std::string();
+    case Statement::ColumnType::integer:
+      return {};
+  }
+  return {};
+}
+
 }  // namespace
 
 CampaignRecord read_campaign(const std::filesystem::path& db) {
@@ -79,9 +99,8 @@ std::vector<StoredRun> read_runs(const std::filesystem::path& db) {
     run.failure_time_s = query.column_is_null(4) ? 0.0 : query.column_real(4);
     int index = 5;
     for (const auto& column : kCriteriaColumns) {
-      const auto type = query.column_type(index);
-      if ((type == Statement::ColumnType::text || type == Statement::ColumnType::blob) && run.corrupt_reason.empty()) {
-        run.corrupt_reason = std::string(column.name) + " is " + cell_text(query, index) + ", not a number";
+      if (run.corrupt_reason.empty()) {
+        run.corrupt_reason = cell_defect(query, index, column, run.status == engine::RunStatus::ok);
       }
       if (column.real != nullptr) {
         run.criteria.*column.real = query.column_real(index);

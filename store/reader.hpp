@@ -16,8 +16,9 @@ namespace ctvsim::store {
 // Reads the campaign record of DB, with its cases in case_id order.
 CampaignRecord read_campaign(const std::filesystem::path& db);
 
-// Reads every run of DB, ordered by (case_id, seed); a row whose criterion cell is not a number (a
-// damaged or hand-edited database) comes back with its corrupt_reason set.
+// Reads every run of DB, ordered by (case_id, seed); a row whose criterion cell is not a number (TEXT
+// or a BLOB) or, in an ok run, infinite or NULL where the column needs a value (a damaged or
+// hand-edited database) comes back with its corrupt_reason set.
 std::vector<StoredRun> read_runs(const std::filesystem::path& db);
 
 // Reads the time series of run (CASE_ID, SEED), or nothing when none is stored. Values were stored

@@ -56,8 +56,8 @@ struct StoredRun {
   double wall_time_s = 0.0;             // wall-clock time of the run
   std::string ctvsim_version;           // version that computed the run
   bool has_series = false;              // a time series is stored for this run
-  std::string corrupt_reason;           // why the row cannot be used (a criterion that is not a number);
-                                        // empty for a sound row
+  std::string corrupt_reason;           // why the row cannot be used (a criterion that is not a number,
+                                        // reader.hpp); empty for a sound row
 };
 
 // The smallest view of a stored run, enough to resume a campaign and to replay early stopping.

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -71,7 +72,9 @@ std::vector<double> case_values(const ReportInput& input, int case_id, const std
   const Quantity& quantity = find_quantity(key);
   std::vector<double> values;
   for (const ReportRun& run : input.runs) {
-    if (run.case_id == case_id && run.status == engine::RunStatus::ok) {
+    // NaN: not measured (a column a later schema added, NULL in older runs); the reader sets
+    // apart every other run with a missing or non-finite value.
+    if (run.case_id == case_id && run.status == engine::RunStatus::ok && !std::isnan(quantity.value(run.criteria))) {
       values.push_back(quantity.value(run.criteria));
     }
   }

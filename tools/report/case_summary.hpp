@@ -43,7 +43,7 @@ struct ReportSummary {
 // the same way count together ("blow-up: speed # m/s"); "(no reason recorded)" for an empty one.
 std::string failure_kind(const std::string& reason);
 
-// Per-run values of quantity KEY for the ok runs of CASE_ID, in seed order.
+// Per-run values of quantity KEY for the ok runs of CASE_ID that measured it, in seed order.
 std::vector<double> case_values(const ReportInput& input, int case_id, const std::string& key);
 
 // Statistics of every criterion and figure of every case. Acceptance follows the paper: the mean

@@ -308,36 +308,42 @@ TEST_CASE("ctvsim report: a criterion cell that is not a number is a corrupt run
   const fs::path dir = make_temp_dir();
   write_database(dir / "results.sqlite");
   {
-    // Hostile: text in a REAL criterion, a BLOB in another, text in an INTEGER count.
+    // Hostile: text in a REAL criterion, a BLOB in another, text in an INTEGER count, infinity and
+    // NULL in ok runs. Allowed: NULL in a column a migration added (not measured by older runs).
     store::Connection conn(dir / "results.sqlite", store::Connection::Mode::read_write);
     conn.exec("UPDATE runs SET friction = 'abc' WHERE case_id = 0 AND seed = 2; "
               "UPDATE runs SET roll_rms_deg = x'00ff' WHERE case_id = 1 AND seed = 0; "
-              "UPDATE runs SET slip_events = 'many' WHERE case_id = 1 AND seed = 1;");
+              "UPDATE runs SET slip_events = 'many' WHERE case_id = 1 AND seed = 1; "
+              "UPDATE runs SET friction = 9e999 WHERE case_id = 0 AND seed = 0; "
+              "UPDATE runs SET lateral = NULL WHERE case_id = 0 AND seed = 1; "
+              "UPDATE runs SET coulomb_slide_breach = NULL;");
   }
   const Outcome json = run_ctvsim("report results.sqlite --format json", dir);
   INFO(json.err);
   CHECK(json.exit_code == 1);
   const auto j = nlohmann::json::parse(json.out);
-  REQUIRE(j["corrupt_runs"].size() == 3);
-  CHECK(j["corrupt_runs"][0]["case_id"] == 0);
-  CHECK(j["corrupt_runs"][0]["seed"] == 2);
-  CHECK(j["corrupt_runs"][0]["reason"] == "friction is 'abc', not a number");
-  CHECK(j["cases"][0]["runs"] == 4);
+  REQUIRE(j["corrupt_runs"].size() == 5);
+  CHECK(j["corrupt_runs"][0]["reason"] == "friction is inf in an ok run, not a finite number");
+  CHECK(j["corrupt_runs"][1]["reason"] == "lateral is NULL in an ok run");
+  CHECK(j["corrupt_runs"][2]["case_id"] == 0);
+  CHECK(j["corrupt_runs"][2]["seed"] == 2);
+  CHECK(j["corrupt_runs"][2]["reason"] == "friction is 'abc', not a number");
+  CHECK(j["cases"][0]["runs"] == 2);
   CHECK(j["cases"][1]["runs"] == 3);
   CHECK(json.err.find("skipped the corrupt run of case 0, seed 2: friction is 'abc', not a number") !=
         std::string::npos);
   CHECK(json.err.find("skipped the corrupt run of case 1, seed 1: slip_events is 'many', not a number") !=
         std::string::npos);
-  CHECK(j["corrupt_runs"][1]["reason"] == "roll_rms_deg is a BLOB of 2 bytes, not a number");
-  CHECK(json.err.find("3 corrupt run(s) left out of the statistics") != std::string::npos);
+  CHECK(j["corrupt_runs"][3]["reason"] == "roll_rms_deg is a BLOB of 2 bytes, not a number");
+  CHECK(json.err.find("5 corrupt run(s) left out of the statistics") != std::string::npos);
   for (const char* format : {"table", "markdown", "csv"}) {
     CAPTURE(format);
     const Outcome o = run_ctvsim(std::string("report results.sqlite --format ") + format, dir);
     CHECK(o.exit_code == 1);
-    CHECK(o.err.find("3 corrupt run(s)") != std::string::npos);
+    CHECK(o.err.find("5 corrupt run(s)") != std::string::npos);
     if (std::string(format) != "csv") {
-      CHECK(o.out.find("3 corrupt run(s) left out of the statistics: case 0 seed 2 (friction is 'abc', not a number);") !=
-            std::string::npos);
+      CHECK(o.out.find("5 corrupt run(s) left out of the statistics: case 0 seed 0 (friction is inf in an ok run, not "
+                       "a finite number); case 0 seed 1") != std::string::npos);
     }
   }
   const Outcome plots = run_ctvsim("report results.sqlite --plots plots", dir);
