@@ -1,10 +1,12 @@
 // Opening and identifying results databases.
 #include "store/database_file.hpp"
 
-#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <string_view>
 #include <system_error>
+
+#include <unistd.h>
 
 #include "store/schema.hpp"
 
@@ -87,14 +89,15 @@ void check_directory_writable(const std::filesystem::path& path) {
                                                     "' for results database '" + path.string() +
                                                     "': " + ec.message());
   }
-  const std::filesystem::path probe = dir / (".ctvsim-write-test-" + path.filename().string());
-  std::FILE* file = std::fopen(probe.c_str(), "wb");
-  if (file == nullptr) {
+  // A probe of a name no other file has (mkstemp), so that no file of the user's is touched.
+  std::string probe = (dir / ".ctvsim-write-test-XXXXXX").string();
+  const int file = ::mkstemp(probe.data());
+  if (file < 0) {
     throw StoreError(StoreErrorKind::bad_input, "cannot write results database '" + path.string() +
                                                     "': the directory '" + dir.string() +
                                                     "' is not writable");
   }
-  std::fclose(file);
+  ::close(file);
   std::filesystem::remove(probe, ec);
 }
 

@@ -46,8 +46,9 @@ std::string uri_encoded(const std::string& path) {
 
 std::string read_only_uri(const std::filesystem::path& path) {
   std::error_code ec;
-  const bool has_wal = std::filesystem::exists(path.string() + "-wal", ec);
-  return "file:" + uri_encoded(path.string()) + (has_wal ? "?mode=ro" : "?mode=ro&immutable=1");
+  const bool journal = std::filesystem::exists(path.string() + "-wal", ec) ||
+                       std::filesystem::exists(path.string() + "-journal", ec);
+  return "file:" + uri_encoded(path.string()) + (journal ? "?mode=ro" : "?mode=ro&immutable=1");
 }
 
 Connection::Connection(const std::filesystem::path& path, Mode mode) : path_(path) {

@@ -19,11 +19,11 @@ namespace ctvsim::store {
 class Connection;
 
 // Returns the SQLite URI that opens the database PATH read-only without creating or changing any
-// file: "mode=ro", plus "immutable=1" when PATH has no -wal file. A WAL database without its -wal
-// file has every commit in the main file and no writer (a writer keeps the -wal file while it is
+// file: "mode=ro", plus "immutable=1" when PATH has no -wal or -journal file. A database without
+// them has every commit in the main file and no writer (a writer keeps its -wal file while it is
 // open); opening it as immutable needs no -shm file, so it works in a read-only directory and
-// leaves no -wal/-shm behind. With a -wal file (a writer is running, or one was killed), SQLite's
-// ordinary read-only WAL access reads the latest commit.
+// leaves no -wal/-shm behind. With a -wal file (a writer is running, or one was killed) or a
+// -journal (a rollback to apply), SQLite's ordinary read-only access reads the latest commit.
 std::string read_only_uri(const std::filesystem::path& path);
 
 // A prepared statement of one Connection; bind indices count from 1, column indices from 0.
