@@ -12,6 +12,53 @@
 
 namespace ctvsim::store {
 
+namespace {
+
+// How many characters of a TEXT cell a message quotes.
+constexpr std::size_t kQuotedCharacters = 40;
+
+// Returns the TEXT or BLOB cell I of QUERY as a message shows it: TEXT quoted (at most
+// kQuotedCharacters, bytes outside printable ASCII as \xNN), a BLOB by its size.
+std::string cell_text(const Statement& query, int i) {
+  if (query.column_type(i) == Statement::ColumnType::blob) {
+    return "a BLOB of " + std::to_string(query.column_blob(i).size()) + " bytes";
+  }
+  static constexpr char kHex[] = "0123456789abcdef";
+  const std::string text = query.column_text(i);
+  std::string shown = "'";
+  for (std::size_t k = 0; k < text.size() && k < kQuotedCharacters; ++k) {
+    const auto byte = static_cast<unsigned char>(text[k]);
+    if (byte >= 0x20 && byte < 0x7f) {
+      shown += text[k];
+    } else {
+      shown += std::string("\\x") + kHex[byte >> 4] + kHex[byte & 0xf];
+    }
+  }
+  return shown + (text.size() > kQuotedCharacters ? "...'" : "'");
+}
+
+// Returns why the criterion cell I (of COLUMN) of QUERY's row cannot be used, or "" when it can: TEXT
+// or a BLOB; in an ok run (OK), also infinity, and NULL unless the column allows "not measured".
+std::string cell_defect(const Statement& query, int i, const CriteriaColumn& column, bool ok) {
+  const std::string name(column.name);
+  switch (query.column_type(i)) {
+    case Statement::ColumnType::text:
+    case Statement::ColumnType::blob:
+      return name + " is " + cell_text(query, i) + ", not a number";
+    case Statement::ColumnType::real:
+      return ok && !std::isfinite(query.column_real(i)) ? name + " is " + std::to_string(query.column_real(i)) +
+                                                              " in an ok run, not a finite number"
+                                                        : std::string();
+    case Statement::ColumnType::null:
+      return ok && !column.unmeasured_allowed ? name + " is NULL in an ok run" : std::string();
+    case Statement::ColumnType::integer:
+      return {};
+  }
+  return {};
+}
+
+}  // namespace
+
 CampaignRecord read_campaign(const std::filesystem::path& db) {
   Connection conn = open_results_database(db, Connection::Mode::read_only);
   return load_campaign_record(conn);
@@ -52,6 +99,9 @@ std::vector<StoredRun> read_runs(const std::filesystem::path& db) {
     run.failure_time_s = query.column_is_null(4) ? 0.0 : query.column_real(4);
     int index = 5;
     for (const auto& column : kCriteriaColumns) {
+      if (run.corrupt_reason.empty()) {
+        run.corrupt_reason = cell_defect(query, index, column, run.status == engine::RunStatus::ok);
+      }
       if (column.real != nullptr) {
         run.criteria.*column.real = query.column_real(index);
       } else {

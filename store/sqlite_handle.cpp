@@ -1,7 +1,9 @@
 // RAII wrappers of SQLite's C API.
 #include "store/sqlite_handle.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <system_error>
 #include <utility>
 
 #include <sqlite3.h>
@@ -23,10 +25,36 @@ int open_flags(Connection::Mode mode) {
   return SQLITE_OPEN_READONLY;
 }
 
+// Returns PATH with every byte outside [A-Za-z0-9/._~-] percent-encoded, as a URI path needs.
+std::string uri_encoded(const std::string& path) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  std::string encoded;
+  for (const char ch : path) {
+    const auto byte = static_cast<unsigned char>(ch);
+    if (std::isalnum(byte) != 0 || ch == '/' || ch == '.' || ch == '_' || ch == '~' || ch == '-') {
+      encoded += ch;
+    } else {
+      encoded += '%';
+      encoded += kHex[byte >> 4];
+      encoded += kHex[byte & 0xf];
+    }
+  }
+  return encoded;
+}
+
 }  // namespace
 
+std::string read_only_uri(const std::filesystem::path& path) {
+  std::error_code ec;
+  const bool journal = std::filesystem::exists(path.string() + "-wal", ec) ||
+                       std::filesystem::exists(path.string() + "-journal", ec);
+  return "file:" + uri_encoded(path.string()) + (journal ? "?mode=ro" : "?mode=ro&immutable=1");
+}
+
 Connection::Connection(const std::filesystem::path& path, Mode mode) : path_(path) {
-  const int rc = sqlite3_open_v2(path.c_str(), &db_, open_flags(mode) | SQLITE_OPEN_NOMUTEX, nullptr);
+  const std::string name = mode == Mode::read_only ? read_only_uri(path) : "file:" + uri_encoded(path.string());
+  const int rc =
+      sqlite3_open_v2(name.c_str(), &db_, open_flags(mode) | SQLITE_OPEN_URI | SQLITE_OPEN_NOMUTEX, nullptr);
   if (rc != SQLITE_OK) {
     std::string reason = db_ != nullptr ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close_v2(db_);
@@ -195,6 +223,21 @@ std::vector<unsigned char> Statement::column_blob(int i) const {
 }
 
 bool Statement::column_is_null(int i) const { return sqlite3_column_type(stmt_, i) == SQLITE_NULL; }
+
+Statement::ColumnType Statement::column_type(int i) const {
+  switch (sqlite3_column_type(stmt_, i)) {
+    case SQLITE_INTEGER:
+      return ColumnType::integer;
+    case SQLITE_FLOAT:
+      return ColumnType::real;
+    case SQLITE_TEXT:
+      return ColumnType::text;
+    case SQLITE_BLOB:
+      return ColumnType::blob;
+    default:
+      return ColumnType::null;
+  }
+}
 
 Transaction::Transaction(Connection& conn) : conn_(conn) { conn_.exec("BEGIN IMMEDIATE"); }
 

@@ -18,6 +18,14 @@ namespace ctvsim::store {
 
 class Connection;
 
+// Returns the SQLite URI that opens the database PATH read-only without creating or changing any
+// file: "mode=ro", plus "immutable=1" when PATH has no -wal or -journal file. A database without
+// them has every commit in the main file and no writer (a writer keeps its -wal file while it is
+// open); opening it as immutable needs no -shm file, so it works in a read-only directory and
+// leaves no -wal/-shm behind. With a -wal file (a writer is running, or one was killed) or a
+// -journal (a rollback to apply), SQLite's ordinary read-only access reads the latest commit.
+std::string read_only_uri(const std::filesystem::path& path);
+
 // A prepared statement of one Connection; bind indices count from 1, column indices from 0.
 class Statement {
  public:
@@ -58,6 +66,10 @@ class Statement {
   std::vector<unsigned char> column_blob(int i) const;
   // Returns whether column I is NULL.
   bool column_is_null(int i) const;
+  // The storage class of a column value (a damaged row may hold TEXT or a BLOB where a number belongs).
+  enum class ColumnType { integer, real, text, blob, null };
+  // Returns the storage class of column I.
+  ColumnType column_type(int i) const;
 
  private:
   [[noreturn]] void fail(int rc, std::string_view what) const;
@@ -72,7 +84,8 @@ class Connection {
   // How to open the file.
   enum class Mode { read_only, read_write, create };
 
-  // Opens PATH in MODE; throws StoreError (bad_input) naming PATH when it cannot be opened.
+  // Opens PATH in MODE (read_only through read_only_uri); throws StoreError (bad_input) naming PATH
+  // when it cannot be opened.
   Connection(const std::filesystem::path& path, Mode mode);
   Connection(const Connection&) = delete;
   Connection& operator=(const Connection&) = delete;

@@ -204,13 +204,11 @@ TEST_CASE("rule: the database must parse as WAMIT output and hold the vessel's b
   }
 }
 
-TEST_CASE("the WAMIT validation runs pass the database check (skipped without the validation folder)") {
+TEST_CASE("the WAMIT reference runs pass the database check") {
   const std::filesystem::path sphere = std::filesystem::path(CTVSIM_VALIDATION_DIR) / "wamit" / "Sphere" / "sphere";
   const std::filesystem::path rm3 = std::filesystem::path(CTVSIM_VALIDATION_DIR) / "wamit" / "RM3" / "rm3";
-  if (!std::filesystem::exists(sphere.string() + ".1") || !std::filesystem::exists(rm3.string() + ".1")) {
-    MESSAGE("skipped: WAMIT validation runs not found under " << CTVSIM_VALIDATION_DIR);
-    return;
-  }
+  REQUIRE_MESSAGE(std::filesystem::exists(sphere.string() + ".1"), "missing: the WAMIT sphere run (tests/data/wamit)");
+  REQUIRE_MESSAGE(std::filesystem::exists(rm3.string() + ".1"), "missing: the WAMIT RM3 run (tests/data/wamit)");
   Json campaign = campaign_with_inline_vessel();
   campaign = without(campaign, "/vessel/hydro/drift_database");
   campaign = with(campaign, "/vessel/hydro/database", sphere.generic_string());
