@@ -91,7 +91,7 @@ struct ContactSpec {
   double mu_static = 0.8;                                        // Coulomb static coefficient
   double mu_dynamic = 0.6;                                       // Coulomb dynamic coefficient
   ContactModel model = ContactModel::rigid;
-  double stick_speed_m_s = 0.01;                                 // slip -> stick below this sliding speed
+  double stick_speed_m_s = 0.01;                                 // at first touch: stuck below this sliding speed
   std::vector<std::pair<double, double>> force_deflection_m_N;   // compliant: (deflection m, force N), increasing
   double damping_N_s_m = 0.0;                                    // compliant: normal damping
 };
@@ -146,6 +146,11 @@ struct WaveDiscretisationSpec {
 struct OperationSpec {
   double thrust_fraction = 0.8;                                  // of the bollard pull
 };
+
+// The largest thrust fraction (of the bollard pull) a campaign may ask for; 0 is allowed only
+// without a landing (a free-floating vessel needs no thrust; on a landing nothing else holds the
+// fender on).
+inline constexpr double kMaxThrustFraction = 1.5;
 
 // Carbon Trust criteria and their limits.
 struct CriteriaSpec {

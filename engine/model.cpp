@@ -71,8 +71,9 @@ void validate_inputs(const CaseInputs& in) {
   if (!I.isApprox(I.transpose(), 1e-9) || Eigen::LLT<Eigen::Matrix3d>(I).info() != Eigen::Success) {
     bad_input("vessel inertia about G is not symmetric positive definite");
   }
-  if (!(in.operation.thrust_fraction >= 0.0) || !(in.operation.thrust_fraction <= 1.5)) {
-    bad_input("operation.thrust_fraction = " + std::to_string(in.operation.thrust_fraction) + "; allowed: 0 .. 1.5");
+  if (!(in.operation.thrust_fraction >= 0.0) || !(in.operation.thrust_fraction <= kMaxThrustFraction)) {
+    bad_input("operation.thrust_fraction = " + std::to_string(in.operation.thrust_fraction) + "; allowed: 0 .. " +
+              std::to_string(kMaxThrustFraction));
   }
   if (!(v.propulsion.bollard_pull_N > 0.0)) {
     bad_input("vessel.propulsion.bollard_pull = " + std::to_string(v.propulsion.bollard_pull_N) +

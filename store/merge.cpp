@@ -59,9 +59,10 @@ void copy_source(Connection& conn, const std::filesystem::path& source, bool fir
   {
     Transaction tx(conn);
     if (first) {
-      conn.exec("INSERT INTO main.campaign SELECT * FROM src.campaign; "
-                "INSERT INTO main.cases SELECT * FROM src.cases;");
+      conn.exec("INSERT INTO main.campaign SELECT * FROM src.campaign;");
     }
+    // Each shard holds the cases of its slice; a case two shards share is the same row (same campaign).
+    conn.exec("INSERT OR IGNORE INTO main.cases SELECT * FROM src.cases;");
     const auto conflicts = conn.query_int(
         "SELECT count(*) FROM src.runs AS s JOIN main.runs AS m USING (case_id, seed) WHERE " +
         differs_condition());

@@ -2,6 +2,7 @@
 #include "store/results_database.hpp"
 
 #include <cmath>
+#include <set>
 
 #include "store/criteria_columns.hpp"
 #include "store/database_file.hpp"
@@ -93,6 +94,23 @@ ResultsDatabase::ResultsDatabase(const std::filesystem::path& path, const Campai
                          "' (fingerprint " + campaign.fingerprint +
                          "); choose another database, or ask for a new one (ctvsim run --new)");
   }
+  // Reopened for another slice of the same campaign: its cases join the ones stored.
+  std::set<int> stored_cases;
+  for (const auto& c : campaign_.cases) {
+    stored_cases.insert(c.case_id);
+  }
+  std::vector<CaseRecord> missing;
+  for (const auto& c : campaign.cases) {
+    if (stored_cases.count(c.case_id) == 0) {
+      missing.push_back(c);
+    }
+  }
+  if (!missing.empty()) {
+    Transaction tx(conn_);
+    insert_cases(missing);
+    tx.commit();
+    campaign_ = load_campaign_record(conn_);
+  }
   // WAL: readers never block the writer, and a killed process never leaves a torn database.
   // synchronous=NORMAL keeps every commit across a process kill (only a power loss may drop the last).
   conn_.exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;");
@@ -117,10 +135,15 @@ void ResultsDatabase::create_new(const CampaignRecord& campaign) {
   insert.bind(7, std::string_view(writer_version_));
   insert.bind(8, std::string_view(utc_now_iso8601()));
   insert.run();
-  Statement insert_case(conn_, "INSERT INTO cases (case_id, sea_state_index, heading_index, heading_deg, "
+  insert_cases(campaign.cases);
+  tx.commit();
+}
+
+void ResultsDatabase::insert_cases(const std::vector<CaseRecord>& cases) {
+  Statement insert_case(conn_, "INSERT OR IGNORE INTO cases (case_id, sea_state_index, heading_index, heading_deg, "
                                "regular, hs_m, tp_s, gamma, spreading_s, height_m, period_s) "
                                "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11)");
-  for (const auto& c : campaign.cases) {
+  for (const auto& c : cases) {
     insert_case.bind(1, c.case_id);
     insert_case.bind(2, c.sea_state_index);
     insert_case.bind(3, c.heading_index);
@@ -134,7 +157,6 @@ void ResultsDatabase::create_new(const CampaignRecord& campaign) {
     insert_case.bind(11, c.period_s);
     insert_case.run();
   }
-  tx.commit();
 }
 
 void ResultsDatabase::prepare_statements() {

@@ -27,8 +27,9 @@ enum class OpenPolicy {
 // Not thread-safe: one thread (the writer) owns it.
 class ResultsDatabase {
  public:
-  // Opens or creates PATH for CAMPAIGN (its name, fingerprint, resolved JSON, seed, runs per case,
-  // series policy and cases are written when the database is new; CAMPAIGN.created_utc is ignored).
+  // Opens or creates PATH for CAMPAIGN (its name, fingerprint, resolved JSON, seed, runs per case and
+  // series policy are written when the database is new; CAMPAIGN.created_utc is ignored). Its cases
+  // are those the writer will write runs of (a shard's); cases the database lacks are added.
   // WRITER_VERSION is stamped on every run row. The database's lock (database_lock.hpp) is held for
   // the life of the object. Throws StoreError (bad_input) naming PATH when the location is not
   // writable or not a regular file (check_database_location), another process holds the lock, the
@@ -58,6 +59,8 @@ class ResultsDatabase {
   };
 
   void create_new(const CampaignRecord& campaign);
+  // Adds the cases of CASES that the database does not hold yet (inside the caller's transaction).
+  void insert_cases(const std::vector<CaseRecord>& cases);
   void prepare_statements();
   void load_worst_series();
   void write_run(const engine::RunResult& result, int case_id);

@@ -233,12 +233,22 @@ TEST_CASE("ctvsim run in three shards (--shard, Slurm, Kubernetes) + ctvsim merg
       CHECK(finished(code));
       CHECK(store::read_runs(db).size() == 2);
       CHECK(store::read_series_keys(db).size() <= 2);
+      // A shard's database holds the cases of its slice only: jobs 0-1 (case 0), 2-3 (cases 0, 1), 4-5 (case 1).
+      CHECK(store::read_campaign(db).cases.size() == (i == 1 ? 2U : 1U));
     }
     CHECK(ctvsim(merge_args) == 0);
     CHECK(dump_campaign_rows(dir / (how + "-merged.sqlite")) == dump_campaign_rows(single));
     CHECK(ctvsim(merge_args) == 0);  // idempotent
     CHECK(dump_campaign_rows(dir / (how + "-merged.sqlite")) == dump_campaign_rows(single));
+    CHECK(store::read_campaign(dir / (how + "-merged.sqlite")).cases.size() == 2);
   }
+  // One database reopened for another shard gains that shard's cases and runs.
+  const auto both = dir / "both.sqlite";
+  CHECK(finished(ctvsim({"run", campaign.string(), "--db", both.string(), "--shard", "0/3", "--quiet"})));
+  CHECK(store::read_campaign(both).cases.size() == 1);
+  CHECK(finished(ctvsim({"run", campaign.string(), "--db", both.string(), "--shard", "2/3", "--quiet"})));
+  CHECK(store::read_campaign(both).cases.size() == 2);
+  CHECK(store::read_runs(both).size() == 4);
 }
 
 TEST_CASE("ctvsim run and merge: bad inputs exit 2 and change nothing") {

@@ -146,7 +146,8 @@ engine::OperationSpec read_operation(ObjectReader& campaign) {
   engine::OperationSpec operation;
   SectionReader reader(campaign, "operation");
   operation.thrust_fraction =
-      reader->number("thrust_fraction", operation.thrust_fraction, Interval::open_closed(0.0, 1.5), "of bollard pull");
+      reader->number("thrust_fraction", operation.thrust_fraction, Interval::closed(0.0, engine::kMaxThrustFraction),
+                     "of bollard pull");
   reader.close();
   return operation;
 }
@@ -350,6 +351,11 @@ scheduler::Campaign parse_campaign(std::string_view text, const std::filesystem:
   if (c.early_stop && c.early_stop->min_runs > c.runs_per_case) {
     reader.error_below("early_stop", "/min_runs", std::to_string(c.early_stop->min_runs),
                        "must be <= runs_per_case (" + std::to_string(c.runs_per_case) + ")");
+  }
+  if (c.landing.contact_enabled && c.operation.thrust_fraction == 0.0) {
+    reader.error_below("operation", "/thrust_fraction", "0",
+                       "must be > 0 with a landing (nothing else holds the fender on); 0 is allowed with "
+                       "landing null (a free-floating vessel)");
   }
   const bool landing_inline = document->is_object() && document->contains("landing") && (*document)["landing"].is_object();
   check_fender_spans_tubes(c, landing_context, landing_inline ? "/landing" : "");

@@ -38,8 +38,10 @@ struct RunCommandOptions {
   bool quiet = false;
 };
 
-// Returns the store's record of CAMPAIGN: identity, resolved JSON and the cases in canonical order.
-store::CampaignRecord campaign_record(const scheduler::Campaign& campaign) {
+// Returns the store's record of CAMPAIGN: identity, resolved JSON and the cases with jobs in RANGE
+// of SPACE (a shard's database holds its slice's cases), in canonical order.
+store::CampaignRecord campaign_record(const scheduler::Campaign& campaign, const scheduler::JobSpace& space,
+                                      scheduler::JobRange range) {
   store::CampaignRecord record;
   record.name = campaign.name;
   record.fingerprint = campaign.fingerprint;
@@ -49,24 +51,27 @@ store::CampaignRecord campaign_record(const scheduler::Campaign& campaign) {
   record.series_policy = campaign.output.time_series == scheduler::TimeSeriesKeep::all     ? store::SeriesPolicy::all
                          : campaign.output.time_series == scheduler::TimeSeriesKeep::worst ? store::SeriesPolicy::worst
                                                                                            : store::SeriesPolicy::none;
-  const int headings = static_cast<int>(campaign.headings_deg.size());
-  for (int s = 0; s < static_cast<int>(campaign.sea_states.size()); ++s) {
+  if (range.size() == 0) {
+    return record;
+  }
+  const std::size_t headings = campaign.headings_deg.size();
+  for (std::size_t case_index = space.case_of(range.begin); case_index <= space.case_of(range.end - 1); ++case_index) {
+    const int s = static_cast<int>(case_index / headings);
+    const int h = static_cast<int>(case_index % headings);
     const auto& sea = campaign.sea_states[static_cast<std::size_t>(s)];
-    for (int h = 0; h < headings; ++h) {
-      store::CaseRecord c;
-      c.case_id = s * headings + h;
-      c.sea_state_index = s;
-      c.heading_index = h;
-      c.heading_deg = campaign.headings_deg[static_cast<std::size_t>(h)];
-      c.regular = sea.regular;
-      c.hs_m = sea.hs_m;
-      c.tp_s = sea.tp_s;
-      c.gamma = sea.gamma;
-      c.spreading_s = sea.spreading_s;
-      c.height_m = sea.height_m;
-      c.period_s = sea.period_s;
-      record.cases.push_back(c);
-    }
+    store::CaseRecord c;
+    c.case_id = static_cast<int>(case_index);
+    c.sea_state_index = s;
+    c.heading_index = h;
+    c.heading_deg = campaign.headings_deg[static_cast<std::size_t>(h)];
+    c.regular = sea.regular;
+    c.hs_m = sea.hs_m;
+    c.tp_s = sea.tp_s;
+    c.gamma = sea.gamma;
+    c.spreading_s = sea.spreading_s;
+    c.height_m = sea.height_m;
+    c.period_s = sea.period_s;
+    record.cases.push_back(c);
   }
   return record;
 }
@@ -127,7 +132,7 @@ int run_campaign(const RunCommandOptions& options) {
     if (range.size() > 0) {
       models->model(space.case_of(range.begin));
     }
-    store::ResultsDatabase db(db_path, campaign_record(campaign),
+    store::ResultsDatabase db(db_path, campaign_record(campaign, space, range),
                               options.new_database ? store::OpenPolicy::replace : store::OpenPolicy::resume,
                               CTVSIM_VERSION);
     const auto stored = stored_jobs(db.stored_outcomes(), space, range, failed);

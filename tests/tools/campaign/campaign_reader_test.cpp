@@ -254,13 +254,20 @@ TEST_CASE("rule: runs_per_case must be in 1..1,000,000") {
   check_valid(with(campaign, "/runs_per_case", 1e6));
 }
 
-TEST_CASE("rule: thrust_fraction must be in (0, 1.5]") {
+TEST_CASE("rule: thrust_fraction must be in (0, 1.5] on a landing, [0, 1.5] free-floating") {
   const Json campaign = read_fixture("campaign.json");
   check_single_error(with(campaign, "/operation/thrust_fraction", 0), "campaign.json", "/operation/thrust_fraction",
-                     "(0, 1.5]");
+                     "must be > 0 with a landing");
+  check_single_error(with(campaign, "/operation/thrust_fraction", -0.1), "campaign.json", "/operation/thrust_fraction",
+                     "[0, 1.5]");
   check_single_error(with(campaign, "/operation/thrust_fraction", 1.51), "campaign.json", "/operation/thrust_fraction",
-                     "(0, 1.5]");
+                     "[0, 1.5]");
   check_valid(with(campaign, "/operation/thrust_fraction", 1.5));
+  // Free-floating: no thrust at all is a valid campaign (decay, RAO and free-floating studies).
+  const Json floating = with(campaign, "/landing", nullptr);
+  check_valid(with(floating, "/operation/thrust_fraction", 0));
+  check_single_error(with(floating, "/operation/thrust_fraction", 1.51), "campaign.json", "/operation/thrust_fraction",
+                     "[0, 1.5]");
 }
 
 TEST_CASE("rule: other section ranges") {
