@@ -140,6 +140,8 @@ struct WaveDiscretisationSpec {
   double energy_cut = 1e-4;                                      // discarded fraction of m0 (and of the spreading)
   int directions = 21;                                           // direction count (1 for long-crested)
   bool random_amplitudes = false;                                // Rayleigh amplitudes instead of deterministic
+  bool cap_at_database = false;                                  // end the band at the database's highest
+                                                                 // frequency, leaving the energy above out
 };
 
 // The transfer operation.

@@ -126,7 +126,10 @@ void build_wave_transfers(const CaseInputs& inputs, const hydro::BodyHydro& body
   const VesselSpec& vessel = inputs.vessel;
   const waves::SeaState sea = wave_sea_state(inputs);
   waves::validate(sea);
-  const waves::WaveSettings settings{inputs.waves.energy_cut, inputs.waves.directions, inputs.waves.random_amplitudes};
+  waves::WaveSettings settings{inputs.waves.energy_cut, inputs.waves.directions, inputs.waves.random_amplitudes};
+  if (inputs.waves.cap_at_database && !body.omega_rad_s.empty()) {
+    settings.omega_max_rad_s = body.omega_rad_s.back();
+  }
   if (!waves::is_long_crested(sea)) {
     waves::validate(settings);
   }

@@ -42,6 +42,24 @@ WaveDiscretisation discretise_regular(const SeaState& sea_state, const Water& wa
 
 }  // namespace
 
+BandHarmonics band_harmonics(const JonswapSpectrum& spectrum, const WaveSettings& settings, const RecordGrid& grid) {
+  const FrequencyBand band = frequency_band(spectrum, settings.energy_cut);
+  const double d_omega = grid.d_omega_rad_s();
+  BandHarmonics h;
+  h.first = std::max<std::int64_t>(1, std::llround(band.omega_lo_rad_s / d_omega));
+  h.last = std::max<std::int64_t>(h.first, std::llround(band.omega_hi_rad_s / d_omega));
+  if (static_cast<double>(h.last) * d_omega > settings.omega_max_rad_s) {
+    h.capped = true;
+    h.last = static_cast<std::int64_t>(std::floor(settings.omega_max_rad_s / d_omega));
+    if (h.last < h.first) {
+      throw std::invalid_argument("the frequency cap " + std::to_string(settings.omega_max_rad_s) +
+                                  " rad/s lies below the wave band's lower edge (" +
+                                  std::to_string(static_cast<double>(h.first) * d_omega) + " rad/s)");
+    }
+  }
+  return h;
+}
+
 WaveDiscretisation discretise(const SeaState& sea_state, const WaveSettings& settings, const Water& water,
                               const RecordGrid& grid) {
   validate(sea_state);
@@ -50,12 +68,12 @@ WaveDiscretisation discretise(const SeaState& sea_state, const WaveSettings& set
     return discretise_regular(sea_state, water, grid);
   }
   const JonswapSpectrum spectrum(sea_state.hs_m, sea_state.tp_s, sea_state.gamma);
-  const FrequencyBand band = frequency_band(spectrum, settings.energy_cut);
+  const BandHarmonics harmonics = band_harmonics(spectrum, settings, grid);
   const double d_omega = grid.d_omega_rad_s();
-  const auto m_lo = std::max<std::int64_t>(1, std::llround(band.omega_lo_rad_s / d_omega));
-  const auto m_hi = std::max<std::int64_t>(m_lo, std::llround(band.omega_hi_rad_s / d_omega));
+  const std::int64_t m_lo = harmonics.first;
+  const std::int64_t m_hi = harmonics.last;
   if (static_cast<double>(m_hi) + 0.5 >= 0.5 * static_cast<double>(grid.fft_length)) {
-    throw std::invalid_argument("wave band up to " + std::to_string(band.omega_hi_rad_s) +
+    throw std::invalid_argument("wave band up to " + std::to_string(static_cast<double>(m_hi) * d_omega) +
                                 " rad/s reaches the Nyquist frequency of dt_s = " + std::to_string(grid.dt_s) +
                                 " s; reduce dt_s");
   }
@@ -76,7 +94,9 @@ WaveDiscretisation discretise(const SeaState& sea_state, const WaveSettings& set
   }
   d.report.frequency_cut_below = spectrum.energy_fraction_below((static_cast<double>(m_lo) - 0.5) * d_omega);
   d.report.frequency_cut_above = spectrum.energy_fraction_above((static_cast<double>(m_hi) + 0.5) * d_omega);
-  d.report.frequency_normalisation = spectrum.m0_m2() / energy_m2.sum();
+  // The energy cut is spread over the components (they carry m0); a frequency cap's share is left out.
+  const double kept_m2 = spectrum.m0_m2() * (harmonics.capped ? 1.0 - d.report.frequency_cut_above : 1.0);
+  d.report.frequency_normalisation = kept_m2 / energy_m2.sum();
   d.report.spectrum_normalisation = spectrum.normalisation();
   d.report.d_omega_rad_s = d_omega;
   energy_m2 *= d.report.frequency_normalisation;

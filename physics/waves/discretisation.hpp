@@ -9,6 +9,8 @@
 // direction band [-theta_c, theta_c], d_theta = 2 theta_c / n_dir. Amplitudes
 // a_ij = sqrt(2 f_w S(w_i) dw * f_theta D(theta_j) d_theta), where f_w makes sum_i f_w S(w_i) dw = Hs^2/16
 // and f_theta makes sum_j f_theta D(theta_j) d_theta = 1, so the discretised m0 is exactly Hs^2/16.
+// A frequency cap (WaveSettings::omega_max_rad_s) below the band's upper edge ends the components at
+// the cap; the energy above it is left out (m0 becomes Hs^2/16 less that share, frequency_cut_above).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -17,6 +19,7 @@
 #include "physics/waves/dispersion.hpp"
 #include "physics/waves/record_grid.hpp"
 #include "physics/waves/sea_state.hpp"
+#include "physics/waves/spectrum.hpp"
 
 namespace ctvsim::waves {
 
@@ -25,7 +28,8 @@ struct WaveDiscardReport {
   double frequency_cut_below = 0.0;   // fraction of the continuous m0 below the first frequency cell (-)
   double frequency_cut_above = 0.0;   // fraction of the continuous m0 above the last frequency cell (-)
   double direction_cut = 0.0;         // fraction of the spreading outside the direction cells (-)
-  double frequency_normalisation = 1.0;  // f_w applied to S(w_i) dw so the discretised m0 = Hs^2/16 (-)
+  double frequency_normalisation = 1.0;  // f_w applied to S(w_i) dw so the discretised m0 = Hs^2/16
+                                         // (less the frequency cap's share, when capped) (-)
   double direction_normalisation = 1.0;  // f_theta applied to D(theta_j) d_theta so the weights sum to 1 (-)
   double spectrum_normalisation = 1.0;   // A_gamma of the continuous JONSWAP spectrum (-)
   double d_omega_rad_s = 0.0;         // frequency spacing (rad/s), 0 for a regular wave
@@ -46,6 +50,17 @@ struct WaveDiscretisation {
   bool regular = false;            // one regular wave: phase 0, no random draws
   WaveDiscardReport report;        // what was cut and rescaled
 };
+
+// The harmonics m dw of a record grid that an irregular sea's frequency band occupies.
+struct BandHarmonics {
+  std::int64_t first = 1;  // the cell holding the band's lower edge (at least 1)
+  std::int64_t last = 1;   // the cell holding its upper edge, at most omega_max_rad_s / dw
+  bool capped = false;     // the upper edge lay above WaveSettings::omega_max_rad_s
+};
+
+// Returns the harmonics of SPECTRUM's band (energy cut and frequency cap of SETTINGS) on GRID.
+// @throws std::invalid_argument when the cap lies below the band's first harmonic.
+BandHarmonics band_harmonics(const JonswapSpectrum& spectrum, const WaveSettings& settings, const RecordGrid& grid);
 
 // Discretises `sea_state` on `grid` for water `water`, as `settings` say.
 // @throws std::invalid_argument on invalid input, or if the band reaches the grid's Nyquist frequency.

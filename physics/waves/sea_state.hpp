@@ -32,6 +32,9 @@ struct WaveSettings {
   double energy_cut = 1e-4;       // fraction of m0 (and of the spreading) left out of the bands (-)
   int n_directions = 21;          // directions on the direction band (odd, so the mean is one of them)
   bool random_amplitudes = false;  // Rayleigh-distributed amplitudes instead of deterministic ones
+  // Highest component frequency (rad/s): the band is cut there and the spectrum's energy above the
+  // cut is left out, not redistributed (e.g. the hydrodynamic database's highest frequency).
+  double omega_max_rad_s = std::numeric_limits<double>::infinity();
 };
 
 // True when the sea state has one direction (regular, or spreading_s infinite).

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -12,6 +13,8 @@
 #include <vector>
 
 #include "physics/waves/band.hpp"
+#include "physics/waves/discretisation.hpp"
+#include "physics/waves/record_grid.hpp"
 #include "physics/waves/sea_state.hpp"
 #include "physics/waves/spectrum.hpp"
 #include "tools/campaign/case_memory.hpp"
@@ -122,7 +125,7 @@ engine::SimulationSpec read_simulation(ObjectReader& campaign) {
   return simulation;
 }
 
-// Reads "waves": energy cut, number of directions, random amplitudes.
+// Reads "waves": energy cut, number of directions, random amplitudes, the cap at the database.
 engine::WaveDiscretisationSpec read_waves(ObjectReader& campaign) {
   engine::WaveDiscretisationSpec waves;
   SectionReader reader(campaign, "waves");
@@ -137,6 +140,7 @@ engine::WaveDiscretisationSpec read_waves(ObjectReader& campaign) {
     waves.directions = static_cast<int>(*directions);
   }
   waves.random_amplitudes = reader->boolean("random_amplitudes", waves.random_amplitudes);
+  waves.cap_at_database = reader->boolean("cap_at_database", waves.cap_at_database);
   reader.close();
   return waves;
 }
@@ -252,6 +256,88 @@ std::string gigabytes(double bytes) { return format_number(std::round(bytes / 1e
 // Every case must fit in kMaxCaseMemoryBytes (case_memory.hpp): reports the largest case once, at the
 // key of its largest part: /simulation/memory_s (radiation kernels), /simulation/dt_s (wave record)
 // or /waves/directions (wave components).
+// Four significant digits of X for messages ("6.283").
+std::string four_digits(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return text;
+}
+
+// Rounds the energy cut X up to two significant digits (the cut a message proposes is then enough).
+double energy_cut_up(double x) {
+  const double scale = std::pow(10.0, std::floor(std::log10(x)) - 1.0);
+  return std::ceil(x / scale * (1.0 + 1e-9)) * scale;
+}
+
+// Every sea state's wave components must lie within the hydrodynamic database's frequencies (the
+// engine interpolates the excitation there): reported at /sea_states/I with the energy_cut that
+// fits, and for the upper edge the waves.cap_at_database alternative with the energy it leaves out.
+void check_wave_band(ObjectReader& campaign, const scheduler::Campaign& c, const DatabaseExtent& database) {
+  if (!(database.omega_max_rad_s > 0.0) || !energy_cut_range().contains(c.waves.energy_cut) ||
+      !(c.simulation.dt_s > 0.0) || !(c.simulation.duration_s > 0.0) || !(c.simulation.ramp_s >= 0.0)) {
+    return;
+  }
+  const std::string source = c.vessel.hydro.prefix.generic_string();
+  const std::string range = "[" + four_digits(database.omega_min_rad_s) + ", " +
+                            four_digits(database.omega_max_rad_s) + "] rad/s of the database " + source;
+  const waves::RecordGrid grid = waves::make_record_grid(c.simulation.ramp_s + c.simulation.duration_s, c.simulation.dt_s);
+  const double d_omega = grid.d_omega_rad_s();
+  for (std::size_t i = 0; i < c.sea_states.size(); ++i) {
+    const engine::SeaStateSpec& sea = c.sea_states[i];
+    const std::string at = "/" + std::to_string(i);  // below /sea_states
+    if (!has_valid_parameters(sea) || (sea.regular ? sea.height_m == 0.0 : sea.hs_m == 0.0)) continue;
+    if (sea.regular) {
+      const double omega = 2.0 * std::numbers::pi / sea.period_s;
+      if (omega < database.omega_min_rad_s || omega > database.omega_max_rad_s) {
+        campaign.error_below("sea_states", at + "/period_s", format_number(sea.period_s),
+                             "must have its frequency (" + four_digits(omega) + " rad/s) inside " + range);
+      }
+      continue;
+    }
+    const waves::JonswapSpectrum spectrum(sea.hs_m, sea.tp_s, sea.gamma);
+    waves::WaveSettings settings;
+    settings.energy_cut = c.waves.energy_cut;
+    if (c.waves.cap_at_database) settings.omega_max_rad_s = database.omega_max_rad_s;
+    waves::BandHarmonics h;
+    try {
+      h = waves::band_harmonics(spectrum, settings, grid);
+    } catch (const std::invalid_argument& e) {
+      campaign.error_below("sea_states", at, "(Hs " + format_number(sea.hs_m) + " m, Tp " + format_number(sea.tp_s) + " s)",
+                           std::string("must have a wave band that waves.cap_at_database can cut: ") + e.what());
+      continue;
+    }
+    const double first_rad_s = static_cast<double>(h.first) * d_omega;
+    const double last_rad_s = static_cast<double>(h.last) * d_omega;
+    const std::string sea_words = "(Hs " + format_number(sea.hs_m) + " m, Tp " + format_number(sea.tp_s) + " s)";
+    if (last_rad_s > database.omega_max_rad_s) {
+      // The last harmonic stays inside when the band's upper edge lies below the cell edge of the
+      // database's highest harmonic: energy_cut / 2 above that edge.
+      const double edge_rad_s = (std::floor(database.omega_max_rad_s / d_omega) + 0.5) * d_omega;
+      const double needed = energy_cut_up(2.0 * spectrum.energy_fraction_above(edge_rad_s));
+      const double left_out = spectrum.energy_fraction_above(edge_rad_s);
+      std::string advice = needed <= waves::kMaxEnergyCut
+                               ? "waves.energy_cut >= " + format_number(needed) + " keeps it inside"
+                               : "no waves.energy_cut up to " + format_number(waves::kMaxEnergyCut) + " keeps it inside";
+      advice += ", or waves.cap_at_database: true ends it at " + four_digits(database.omega_max_rad_s) +
+                " rad/s and leaves out " + four_digits(left_out) + " of m0 (recorded per run as energy_cut_frequency)";
+      campaign.error_below("sea_states", at, sea_words,
+                           "must have its wave components (energy_cut " + format_number(c.waves.energy_cut) + ": " +
+                               four_digits(first_rad_s) + " to " + four_digits(last_rad_s) +
+                               " rad/s) inside " + range + "; " + advice);
+    } else if (first_rad_s < database.omega_min_rad_s) {
+      const double edge_rad_s = (std::ceil(database.omega_min_rad_s / d_omega) - 0.5) * d_omega;
+      const double needed = energy_cut_up(2.0 * spectrum.energy_fraction_below(edge_rad_s));
+      const std::string advice = needed <= waves::kMaxEnergyCut
+                                     ? "waves.energy_cut >= " + format_number(needed) + " keeps it inside"
+                                     : "extend the database to longer periods";
+      campaign.error_below("sea_states", at, sea_words,
+                           "must have its wave components (energy_cut " + format_number(c.waves.energy_cut) + ": " +
+                               four_digits(first_rad_s) + " to " + four_digits(last_rad_s) +
+                               " rad/s) inside " + range + "; " + advice);
+    }
+  }
+}
+
 void check_case_memory(ObjectReader& campaign, const scheduler::Campaign& c, std::size_t database_frequencies) {
   CaseMemory largest;
   std::size_t which = 0;
@@ -316,12 +402,12 @@ scheduler::Campaign parse_campaign(std::string_view text, const std::filesystem:
   c.seed = reader.required_unsigned("seed").value_or(0);
   c.site = read_site(reader);
 
-  std::size_t database_frequencies = 0;
+  DatabaseExtent database;
   std::optional<FileContext> vessel_context;
   std::optional<FileContext> landing_context;
   c.vessel = read_referenced<engine::VesselSpec>(
       reader, "vessel", "ctvsim.vessel/1", "", files,
-      [&](ObjectReader& r, bool in_file) { return read_vessel(r, in_file, c.site, files, database_frequencies); },
+      [&](ObjectReader& r, bool in_file) { return read_vessel(r, in_file, c.site, files, database); },
       vessel_context);
   if (const Json* landing = reader.raw("landing"); landing != nullptr && landing->is_null()) {
     c.landing.contact_enabled = false;  // no landing: the vessel floats free (decay and RAO campaigns)
@@ -343,7 +429,8 @@ scheduler::Campaign parse_campaign(std::string_view text, const std::filesystem:
   reader.finish();
 
   check_time_step(reader, c);
-  check_case_memory(reader, c, database_frequencies);
+  check_case_memory(reader, c, database.frequencies);
+  check_wave_band(reader, c, database);
   if (c.output.time_series_dt_s < c.simulation.dt_s) {
     reader.error_below("output", "/time_series_dt_s", format_number(c.output.time_series_dt_s),
                        "must be >= simulation dt_s (" + format_number(c.simulation.dt_s) + " s)");

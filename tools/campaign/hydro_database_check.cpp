@@ -88,9 +88,20 @@ void check_free_dofs_restored(const engine::VesselSpec& spec, const hydro::BodyH
   }
 }
 
-// Parses the database of SPEC and reports what the vessel needs but it lacks; returns its number of
-// radiation frequencies (0 when it does not parse).
-std::size_t check_database_content(const engine::VesselSpec& spec, const engine::SiteSpec& site, const ObjectReader& vessel,
+// Returns the frequency extent of DB.
+DatabaseExtent extent_of(const hydro::HydroDatabase& db) {
+  DatabaseExtent extent;
+  extent.frequencies = db.omega_rad_s.size();
+  if (!db.omega_rad_s.empty()) {
+    extent.omega_min_rad_s = db.omega_rad_s.front();
+    extent.omega_max_rad_s = db.omega_rad_s.back();
+  }
+  return extent;
+}
+
+// Parses the database of SPEC and reports what the vessel needs but it lacks; returns its extent
+// (empty when it does not parse).
+DatabaseExtent check_database_content(const engine::VesselSpec& spec, const engine::SiteSpec& site, const ObjectReader& vessel,
                             const FileSource& files) {
   const hydro::WamitTexts texts = read_wamit_texts(spec.hydro.prefix, files);
   hydro::WamitReadOptions options;
@@ -106,7 +117,7 @@ std::size_t check_database_content(const engine::VesselSpec& spec, const engine:
   } catch (const std::exception& e) {
     vessel.error_below("hydro", "/database", quoted(spec.hydro.prefix),
                        std::string("must be a readable WAMIT database: ") + e.what());
-    return 0;
+    return DatabaseExtent{};
   }
   if (!std::isnan(db.depth_m) && !same_depth(db.depth_m, site.water_depth_m)) {
     vessel.error_below("hydro", "/database", quoted(spec.hydro.prefix),
@@ -118,7 +129,7 @@ std::size_t check_database_content(const engine::VesselSpec& spec, const engine:
     vessel.error_below("hydro", "/body", std::to_string(spec.hydro.body_index),
                        "must be a body of " + spec.hydro.prefix.generic_string() + " (it has " +
                            std::to_string(db.n_bodies) + ")");
-    return db.omega_rad_s.size();
+    return extent_of(db);
   }
   check_free_dofs_restored(spec, hydro::select_body(db, body0), vessel);
   for (int d = 0; d < engine::kDofCount; ++d) {
@@ -132,14 +143,14 @@ std::size_t check_database_content(const engine::VesselSpec& spec, const engine:
                          std::string("must hold every DOF the vessel frees (free_dofs): ") + e.what());
     }
   }
-  return db.omega_rad_s.size();
+  return extent_of(db);
 }
 
 }  // namespace
 
-std::size_t check_hydro_database(const engine::VesselSpec& spec, const engine::SiteSpec& site,
-                                 const ObjectReader& vessel, const FileSource& files) {
-  std::size_t n_frequencies = 0;
+DatabaseExtent check_hydro_database(const engine::VesselSpec& spec, const engine::SiteSpec& site,
+                                    const ObjectReader& vessel, const FileSource& files) {
+  DatabaseExtent extent;
   if (!spec.hydro.prefix.empty()) {
     bool complete = true;
     const auto report_missing = [&](const std::string& what) {
@@ -158,7 +169,7 @@ std::size_t check_hydro_database(const engine::VesselSpec& spec, const engine::S
     if (needs_database_restoring(spec) && !files.is_readable(hydrostatics)) {
       report_missing(hydrostatics.generic_string() + " (hydrostatic restoring, needed: no override in /restoring)");
     }
-    if (complete) n_frequencies = check_database_content(spec, site, vessel, files);
+    if (complete) extent = check_database_content(spec, site, vessel, files);
   }
   if (!spec.hydro.drift_prefix.empty()) {
     const std::filesystem::path pressure = with_extension(spec.hydro.drift_prefix, ".9");
@@ -169,7 +180,7 @@ std::size_t check_hydro_database(const engine::VesselSpec& spec, const engine::S
                              " (pressure integration) nor " + momentum.generic_string() + " (momentum) is readable");
     }
   }
-  return n_frequencies;
+  return extent;
 }
 
 }  // namespace ctvsim::campaign

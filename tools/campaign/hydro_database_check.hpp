@@ -3,12 +3,20 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 
 #include "engine/case_spec.hpp"
 #include "tools/campaign/file_source.hpp"
 #include "tools/campaign/object_reader.hpp"
 
 namespace ctvsim::campaign {
+
+// What the campaign's other checks need of the vessel's hydrodynamic database.
+struct DatabaseExtent {
+  std::size_t frequencies = 0;                                  // radiation frequencies; 0: did not parse
+  double omega_min_rad_s = std::numeric_limits<double>::quiet_NaN();  // lowest wave frequency
+  double omega_max_rad_s = std::numeric_limits<double>::quiet_NaN();  // highest wave frequency
+};
 
 // Reports at VESSEL's /hydro/database (and /hydro/body, /hydro/drift_database):
 // - PREFIX.1 (added mass, damping) or PREFIX.3 / PREFIX.2 (excitation) not readable in FILES;
@@ -20,8 +28,8 @@ namespace ctvsim::campaign {
 //   (frequency, heading) (hydro::require_complete, one error per DOF);
 // - a free heave, roll or pitch with no restoring (.hst term <= 0 and no override);
 // - a drift database with neither PREFIX.9 (pressure integration) nor PREFIX.8 (momentum).
-// Returns the number of radiation frequencies of the database (0 when it did not parse).
-std::size_t check_hydro_database(const engine::VesselSpec& spec, const engine::SiteSpec& site,
+// Returns what the campaign's other checks need of the database (empty when it did not parse).
+DatabaseExtent check_hydro_database(const engine::VesselSpec& spec, const engine::SiteSpec& site,
                                  const ObjectReader& vessel, const FileSource& files);
 
 }  // namespace ctvsim::campaign

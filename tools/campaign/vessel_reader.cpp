@@ -268,7 +268,7 @@ std::optional<engine::Dof> dof_from_name(std::string_view name) {
 }
 
 engine::VesselSpec read_vessel(ObjectReader& vessel, bool in_file, const engine::SiteSpec& site, const FileSource& files,
-                               std::size_t& database_frequencies) {
+                               DatabaseExtent& database) {
   engine::VesselSpec spec;
   vessel.schema("ctvsim.vessel/1", in_file);
   const std::string default_name =
@@ -284,7 +284,7 @@ engine::VesselSpec read_vessel(ObjectReader& vessel, bool in_file, const engine:
   spec.propulsion = read_propulsion(vessel, site.gravity_m_s2);
   spec.fender = read_fender(vessel);
   vessel.finish();
-  database_frequencies = check_hydro_database(spec, site, vessel, files);
+  database = check_hydro_database(spec, site, vessel, files);
   return spec;
 }
 

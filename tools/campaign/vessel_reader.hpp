@@ -8,6 +8,7 @@
 
 #include "engine/case_spec.hpp"
 #include "tools/campaign/file_source.hpp"
+#include "tools/campaign/hydro_database_check.hpp"
 #include "tools/campaign/object_reader.hpp"
 
 namespace ctvsim::campaign {
@@ -26,8 +27,8 @@ std::optional<engine::Dof> dof_from_name(std::string_view name);
 // Reads the vessel object of VESSEL: SI conversion (t -> kg, kN -> N, bollard pull t -> N with the
 // SITE's g), defaults, range checks, and its hydrodynamic database checked in FILES (parsed with the
 // site's density and g). IN_FILE: the object is a whole vessel file (its "schema" is then required).
-// DATABASE_FREQUENCIES gets the database's number of radiation frequencies (0 when it did not parse).
+// DATABASE gets the database's frequency extent (empty when it did not parse).
 engine::VesselSpec read_vessel(ObjectReader& vessel, bool in_file, const engine::SiteSpec& site,
-                               const FileSource& files, std::size_t& database_frequencies);
+                               const FileSource& files, DatabaseExtent& database);
 
 }  // namespace ctvsim::campaign

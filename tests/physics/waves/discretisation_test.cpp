@@ -137,6 +137,37 @@ TEST_CASE("discretisation: a regular wave has amplitude H/2 at BETA of its headi
   CHECK(d.regular);
 }
 
+TEST_CASE("discretisation: a frequency cap ends the components there and leaves the energy above out (closed-form tail)") {
+  const RecordGrid grid = make_record_grid(630.0, 0.01);
+  const JonswapSpectrum spectrum(1.75, 11.3, 3.3);
+  const double d_omega = grid.d_omega_rad_s();
+  WaveSettings settings;
+  const WaveDiscretisation free_band = discretise(paper_sea(10.0), settings, Water{}, grid);
+  settings.omega_max_rad_s = 1.2;  // well inside the band (its upper edge is near 4 rad/s)
+  const BandHarmonics h = band_harmonics(spectrum, settings, grid);
+  CHECK(h.capped);
+  CHECK(static_cast<double>(h.last) * d_omega <= 1.2);
+  CHECK(static_cast<double>(h.last + 1) * d_omega > 1.2);
+  const WaveDiscretisation d = discretise(paper_sea(10.0), settings, Water{}, grid);
+  CHECK(d.omega_rad_s.maxCoeff() == static_cast<double>(h.last) * d_omega);
+  CHECK(d.omega_rad_s(0) == free_band.omega_rad_s(0));
+  // What is left out is the spectrum above the last cell's edge, and m0 is short of Hs^2/16 by it.
+  const double above = spectrum.energy_fraction_above((static_cast<double>(h.last) + 0.5) * d_omega);
+  CHECK(above > 1e-2);  // a share far above the energy cut: the cap is what removed it
+  CHECK(d.report.frequency_cut_above == above);
+  CHECK(0.5 * d.amplitude_m.squaredNorm() == doctest::Approx(1.75 * 1.75 / 16.0 * (1.0 - above)).epsilon(1e-12));
+  // Below the components the cap leaves the band as it was.
+  CHECK(d.report.frequency_cut_below == free_band.report.frequency_cut_below);
+  // A cap above the band changes nothing; one below the band's first cell is refused.
+  settings.omega_max_rad_s = 50.0;
+  CHECK_FALSE(band_harmonics(spectrum, settings, grid).capped);
+  CHECK(0.5 * discretise(paper_sea(10.0), settings, Water{}, grid).amplitude_m.squaredNorm() ==
+        doctest::Approx(1.75 * 1.75 / 16.0).epsilon(1e-13));
+  settings.omega_max_rad_s = 0.1;
+  CHECK_THROWS_WITH_AS(discretise(paper_sea(10.0), settings, Water{}, grid),
+                       doctest::Contains("lies below the wave band's lower edge"), std::invalid_argument);
+}
+
 TEST_CASE("discretisation: a band beyond Nyquist and invalid input throw") {
   SeaState sea = paper_sea(10.0);
   sea.tp_s = 3.0;

@@ -380,4 +380,36 @@ TEST_CASE("rule: memory_s must give the retardation functions at least three sam
   check_valid(with(campaign, "/simulation/memory_s", 0.02));
 }
 
+TEST_CASE("rule: every sea state's wave components lie inside the database's frequencies (0.25 .. 12.6 rad/s)") {
+  const Json campaign = read_fixture("campaign.json");
+  // energy_cut 1e-10 takes the band of Hs 1.75 m, Tp 11.3 s far above 6.28 rad/s: the error proposes
+  // the energy cut that fits and what the cap would leave out.
+  const Json wide = with(campaign, "/waves/energy_cut", 1e-10);
+  const std::vector<ValidationError> errors = errors_of(wide);
+  INFO("errors:\n" << all_text(errors));
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0].json_path == "/sea_states/0");
+  CHECK(errors[0].value == "(Hs 1.75 m, Tp 11.3 s)");
+  const std::string& allowed = errors[0].allowed;
+  CHECK(allowed.find("inside [0.2513, 12.57] rad/s of the database") != std::string::npos);
+  CHECK(allowed.find("cap_at_database: true ends it at 12.57 rad/s and leaves out") != std::string::npos);
+  const std::string proposal = "waves.energy_cut >= ";
+  const auto at = allowed.find(proposal);
+  REQUIRE(at != std::string::npos);
+  const double proposed = std::stod(allowed.substr(at + proposal.size()));
+  CAPTURE(proposed);
+  CHECK(proposed > 1e-10);
+  CHECK(proposed < 1e-4);
+  // Either way out is valid: the proposed cut, or the cap.
+  check_valid(with(campaign, "/waves/energy_cut", proposed));
+  check_valid(with(wide, "/waves/cap_at_database", true));
+  // The lower edge: a 30 s swell starts below the database's 25 s; the cap does not help there.
+  const Json swell = with(campaign, "/sea_states/0/tp_s", 30.0);
+  check_single_error(swell, "campaign.json", "/sea_states/0", "rad/s) inside [0.2513, 12.57] rad/s");
+  check_single_error(with(swell, "/waves/cap_at_database", true), "campaign.json", "/sea_states/0", "inside");
+  // A regular wave is its one frequency.
+  check_single_error(with(campaign, "/sea_states/1/period_s", 30.0), "campaign.json", "/sea_states/1/period_s",
+                     "must have its frequency (0.2094 rad/s) inside [0.2513, 12.57] rad/s");
+}
+
 }  // namespace ctvsim::campaign::test
