@@ -19,6 +19,9 @@ add_library(ctvsim_report STATIC
   operability.cpp
   html_page.cpp
   series_choice.cpp
+  report_warnings.cpp
+  campaign_inputs.cpp
+  results_fingerprint.cpp
   report_site.cpp
   store_source.cpp)
-target_link_libraries(ctvsim_report PUBLIC ctvsim_scheduler ctvsim_store ctvsim_criteria Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt PkgConfig::CAIRO PkgConfig::FONTCONFIG)
+target_link_libraries(ctvsim_report PUBLIC ctvsim_scheduler ctvsim_store ctvsim_campaign ctvsim_criteria Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt PkgConfig::CAIRO PkgConfig::FONTCONFIG)

@@ -48,8 +48,8 @@ std::vector<PlotFile> write_p_plots(const ReportSummary& summary, const std::fil
       panels.push_back(panel);
     }
     const CaseSummary& first = summary.cases[members.front()];
-    const std::string label = sea_state_label(first.case_info.sea_state);
-    PlotFile file{fmt::format("p_plot_sea_state_{}", sea_state_index + 1), fmt::format("P-plots, {}", label),
+    const std::string label = fmt::format("{}: {}", sea_state_name(sea_state_index), sea_state_label(first.case_info.sea_state));
+    PlotFile file{fmt::format("p_plot_sea_state_{}", sea_state_index), fmt::format("P-plots, {}", label),
                   "Per heading (0 deg = head seas, at the top; 90 deg = waves from starboard): orange from the first "
                   "decile to the mean, blue from the mean to the last decile, black bars mean +- one standard "
                   "deviation, red segments min to max, dashed circle the limit."};
@@ -66,7 +66,8 @@ std::vector<PlotFile> write_convergence_plots(const ReportInput& input, const st
     figure.columns = 2;
     figure.shared_legend = true;
     figure.panel_height_px = 260.0;
-    const std::string label = sea_state_label(input.cases[members.front()].sea_state);
+    const std::string label = fmt::format("{}: {}", sea_state_name(sea_state_index),
+                                          sea_state_label(input.cases[members.front()].sea_state));
     figure.title = fmt::format("Convergence, {}", label);
     for (const Quantity& q : criteria_quantities()) {
       LinePanel mean_panel, std_panel;
@@ -94,7 +95,7 @@ std::vector<PlotFile> write_convergence_plots(const ReportInput& input, const st
       figure.panels.push_back(mean_panel);
       figure.panels.push_back(std_panel);
     }
-    PlotFile file{fmt::format("convergence_sea_state_{}", sea_state_index + 1), fmt::format("Convergence, {}", label),
+    PlotFile file{fmt::format("convergence_sea_state_{}", sea_state_index), fmt::format("Convergence, {}", label),
                   "Running mean (left) and standard deviation (right) of each criterion against the number of runs, "
                   "one line per heading: flat lines mean the statistics have converged."};
     write_line_figure(figure, dir / file.stem);

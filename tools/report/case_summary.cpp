@@ -32,6 +32,8 @@ bool CaseSummary::passes_all() const {
 
 bool CaseSummary::all_failed() const { return runs > 0 && failed_runs == runs; }
 
+bool CaseSummary::not_run() const { return runs == 0; }
+
 std::string failure_kind(const std::string& reason) {
   if (reason.empty()) {
     return "(no reason recorded)";
@@ -79,7 +81,7 @@ std::vector<double> case_values(const ReportInput& input, int case_id, const std
 }
 
 ReportSummary summarise_report(const ReportInput& input) {
-  ReportSummary summary{input.campaign_name, input.fingerprint, {}};
+  ReportSummary summary{input.campaign_name, input.fingerprint, input.inputs, {}};
   std::map<int, std::size_t> index_of_case;
   for (const ReportCase& c : input.cases) {
     index_of_case[c.case_id] = summary.cases.size();
@@ -100,13 +102,13 @@ ReportSummary summarise_report(const ReportInput& input) {
   }
   for (CaseSummary& c : summary.cases) {
     for (const Quantity& q : criteria_quantities()) {
-      QuantitySummary s{q.key, summarise_sample(case_values(input, c.case_info.case_id, q.key)),
+      QuantitySummary s{q.key, summarise_sample(case_values(input, c.case_info.case_id, q.key), q.range),
                         criterion_limit(input.limits, q.key), false};
       s.pass = s.stats.n > 0 && s.stats.mean <= *s.limit;
       c.criteria.push_back(s);
     }
     for (const Quantity& q : figure_quantities()) {
-      c.figures.push_back(QuantitySummary{q.key, summarise_sample(case_values(input, c.case_info.case_id, q.key)),
+      c.figures.push_back(QuantitySummary{q.key, summarise_sample(case_values(input, c.case_info.case_id, q.key), q.range),
                                           std::nullopt, false});
     }
   }

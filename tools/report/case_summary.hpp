@@ -16,7 +16,7 @@ struct QuantitySummary {
   std::string key;                       // RunCriteria field name
   SampleStatistics stats;                // over the case's ok runs
   std::optional<double> limit;           // criteria only
-  bool pass = false;                     // criteria: mean <= limit (no runs: false)
+  bool pass = false;                     // criteria: mean <= limit (no ok runs: false)
 };
 
 // One case's summary.
@@ -29,12 +29,14 @@ struct CaseSummary {
   std::vector<QuantitySummary> figures;  // figure_quantities() order
   bool passes_all() const;               // every criterion passes
   bool all_failed() const;               // runs stored, none of them ok
+  bool not_run() const;                  // no run stored (an unfinished campaign or one shard of it)
 };
 
 // The whole report: the campaign's identity and every case, in case_id order.
 struct ReportSummary {
   std::string campaign_name;
   std::string fingerprint;
+  CampaignInputs inputs;                 // what the campaign simulated (the reports' Inputs section)
   std::vector<CaseSummary> cases;
 };
 
@@ -45,7 +47,8 @@ std::string failure_kind(const std::string& reason);
 // Per-run values of quantity KEY for the ok runs of CASE_ID, in seed order.
 std::vector<double> case_values(const ReportInput& input, int case_id, const std::string& key);
 
-// Statistics of every criterion and figure of every case. Acceptance follows the paper: the mean
+// Statistics of every criterion and figure of every case, each confidence interval clipped to the
+// quantity's range (criteria_catalogue.hpp). Acceptance follows the paper: the mean
 // against the limit, passing when mean <= limit (the Carbon Trust's "95% of waves" reads "at most 5%").
 // Throws std::invalid_argument for a run whose case is not in the campaign.
 ReportSummary summarise_report(const ReportInput& input);

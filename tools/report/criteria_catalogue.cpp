@@ -2,6 +2,7 @@
 #include "tools/report/criteria_catalogue.hpp"
 
 #include <array>
+#include <limits>
 #include <stdexcept>
 
 namespace ctvsim::report {
@@ -10,39 +11,45 @@ namespace {
 
 using engine::RunCriteria;
 
+// A share of waves or of time: 0 to 1.
+constexpr ValueRange kFraction{0.0, 1.0};
+// A count, an RMS, a length, a force, a relative excess or a ratio of counts (Gamma_f counts slides per wave and
+// exceeds 1 when several slides share a wave): 0 upwards.
+constexpr ValueRange kNonNegative{0.0, std::numeric_limits<double>::infinity()};
+
 const std::array<Quantity, 4> kCriteria{{
-    {"friction", "Friction Gamma_f", "friction", DisplayUnit::percent, [](const RunCriteria& c) { return c.friction; }},
+    {"friction", "Friction Gamma_f", "friction", DisplayUnit::percent, [](const RunCriteria& c) { return c.friction; }, kNonNegative},
     {"friction_carbon_trust", "Friction, Carbon Trust form", "carbon-trust", DisplayUnit::percent,
-     [](const RunCriteria& c) { return c.friction_carbon_trust; }},
+     [](const RunCriteria& c) { return c.friction_carbon_trust; }, kFraction},
     {"roll_rms_deg", "Roll RMS Gamma_r", "roll", DisplayUnit::degrees,
-     [](const RunCriteria& c) { return c.roll_rms_deg; }},
-    {"lateral", "Lateral Gamma_l", "lateral", DisplayUnit::percent, [](const RunCriteria& c) { return c.lateral; }},
+     [](const RunCriteria& c) { return c.roll_rms_deg; }, kNonNegative},
+    {"lateral", "Lateral Gamma_l", "lateral", DisplayUnit::percent, [](const RunCriteria& c) { return c.lateral; }, kNonNegative},
 }};
 
 const std::array<Quantity, 13> kFigures{{
     {"waves", "Zero up-crossing waves", "waves", DisplayUnit::count,
-     [](const RunCriteria& c) { return double(c.waves); }},
+     [](const RunCriteria& c) { return double(c.waves); }, kNonNegative},
     {"slip_events", "Slip events", "slips", DisplayUnit::count,
-     [](const RunCriteria& c) { return double(c.slip_events); }},
+     [](const RunCriteria& c) { return double(c.slip_events); }, kNonNegative},
     {"slips_over_threshold", "Slips over threshold", "large-slips", DisplayUnit::count,
-     [](const RunCriteria& c) { return double(c.slips_over_threshold); }},
-    {"max_slip_m", "Largest slip", "max-slip", DisplayUnit::metres, [](const RunCriteria& c) { return c.max_slip_m; }},
+     [](const RunCriteria& c) { return double(c.slips_over_threshold); }, kNonNegative},
+    {"max_slip_m", "Largest slip", "max-slip", DisplayUnit::metres, [](const RunCriteria& c) { return c.max_slip_m; }, kNonNegative},
     {"total_slid_m", "Total slid distance", "slid", DisplayUnit::metres,
-     [](const RunCriteria& c) { return c.total_slid_m; }},
+     [](const RunCriteria& c) { return c.total_slid_m; }, kNonNegative},
     {"stick_fraction", "Stick time", "stick", DisplayUnit::percent,
-     [](const RunCriteria& c) { return c.stick_fraction; }},
+     [](const RunCriteria& c) { return c.stick_fraction; }, kFraction},
     {"contact_losses", "Contact losses", "losses", DisplayUnit::count,
-     [](const RunCriteria& c) { return double(c.contact_losses); }},
+     [](const RunCriteria& c) { return double(c.contact_losses); }, kNonNegative},
     {"mean_normal_N", "Mean normal force", "normal", DisplayUnit::newtons,
-     [](const RunCriteria& c) { return c.mean_normal_N; }},
-    {"heave_rms_m", "Heave RMS", "heave", DisplayUnit::metres, [](const RunCriteria& c) { return c.heave_rms_m; }},
-    {"pitch_rms_deg", "Pitch RMS", "pitch", DisplayUnit::degrees, [](const RunCriteria& c) { return c.pitch_rms_deg; }},
+     [](const RunCriteria& c) { return c.mean_normal_N; }, kNonNegative},
+    {"heave_rms_m", "Heave RMS", "heave", DisplayUnit::metres, [](const RunCriteria& c) { return c.heave_rms_m; }, kNonNegative},
+    {"pitch_rms_deg", "Pitch RMS", "pitch", DisplayUnit::degrees, [](const RunCriteria& c) { return c.pitch_rms_deg; }, kNonNegative},
     {"sway_reaction_rms_N", "Sway lock reaction RMS", "sway", DisplayUnit::newtons,
-     [](const RunCriteria& c) { return c.sway_reaction_rms_N; }},
+     [](const RunCriteria& c) { return c.sway_reaction_rms_N; }, kNonNegative},
     {"coulomb_slide_breach", "Coulomb breach while sliding", "slide-breach", DisplayUnit::percent,
-     [](const RunCriteria& c) { return c.coulomb_slide_breach; }},
+     [](const RunCriteria& c) { return c.coulomb_slide_breach; }, kNonNegative},
     {"coulomb_stick_breach", "Coulomb breach while stuck", "stick-breach", DisplayUnit::percent,
-     [](const RunCriteria& c) { return c.coulomb_stick_breach; }},
+     [](const RunCriteria& c) { return c.coulomb_stick_breach; }, kNonNegative},
 }};
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "engine/case_spec.hpp"
 #include "engine/run_result.hpp"
+#include "tools/report/statistics.hpp"
 
 namespace ctvsim::report {
 
@@ -25,6 +26,7 @@ struct Quantity {
   const char* short_name;                            // one word used in tables, e.g. "friction"
   DisplayUnit unit;
   double (*value)(const engine::RunCriteria&);       // the per-run value in SI or as a fraction
+  ValueRange range;                                  // the values it can take (fractions of waves: [0, 1])
 };
 
 // The four acceptance criteria, in report order: friction (Gamma_f), friction_carbon_trust (the

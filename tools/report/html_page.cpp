@@ -10,6 +10,7 @@
 #include "tools/report/criteria_catalogue.hpp"
 #include "tools/report/labels.hpp"
 #include "tools/report/report_text.hpp"
+#include "tools/report/report_warnings.hpp"
 
 namespace ctvsim::report {
 
@@ -19,7 +20,8 @@ constexpr const char* kStyle = R"(body{font-family:"DejaVu Sans",Arial,sans-seri
 h1{font-size:1.5em}h2{font-size:1.2em;margin-top:2em;border-bottom:1px solid #ccc}
 table{border-collapse:collapse;margin:0.5em 0 1.5em;font-size:0.9em}
 th,td{border:1px solid #ccc;padding:3px 8px;text-align:right}th{background:#f2f2f2}
-td.text{text-align:left}td.pass{background:#dff0d8}td.fail{background:#f2dede;font-weight:bold}
+td.text,th.text{text-align:left}td.pass{background:#dff0d8}td.fail{background:#f2dede;font-weight:bold}td.notrun{background:#eee;color:#666}
+.warning{background:#fcf8e3;border:1px solid #e5d9a0;padding:6px 12px;max-width:1000px}
 figure{margin:1em 0 2em}figure img{max-width:100%;border:1px solid #ddd}figcaption{font-size:0.9em;color:#555;max-width:1000px}
 code{background:#f4f4f4;padding:1px 4px})";
 
@@ -52,7 +54,7 @@ void start_sea_state_table(std::string& out, int& current, const CaseSummary& c,
     out += "</table>\n";
   }
   current = c.case_info.sea_state_index;
-  out += fmt::format("<h3>Sea state {}: {}</h3>\n<table>\n{}", current + 1,
+  out += fmt::format("<h3>{}: {}</h3>\n<table>\n{}", html_escape(sea_state_name(current)),
                      html_escape(sea_state_label(c.case_info.sea_state)), header_row);
 }
 
@@ -78,7 +80,7 @@ std::string statistics_tables(const ReportSummary& summary) {
           c.case_info.heading_deg, html_escape(quantity_label(quantity)), s.n, c.failed_runs,
           display_number(s.mean, u), display_number(s.std, u), display_number(s.p10, u), display_number(s.p90, u),
           display_number(s.min, u), display_number(s.max, u), ci, display_number(*q.limit, u),
-          q.pass ? "pass" : "fail", q.pass ? "yes" : "no");
+          c.not_run() ? "notrun" : q.pass ? "pass" : "fail", c.not_run() ? "not run" : q.pass ? "yes" : "no");
     }
   }
   if (current >= 0) {
@@ -163,6 +165,20 @@ std::string index_html(const ReportSummary& summary, const std::optional<Operabi
       "Friction and lateral criteria in % (lateral: RMS sway hydrodynamic load over the bollard pull); a criterion "
       "passes when its mean over the runs is at most its limit, as in the reference paper.</p>\n",
       name, kStyle, name, html_escape(summary.fingerprint));
+  out += "<h2 id=\"inputs\">Inputs</h2>\n<table>\n";
+  for (const auto& [label, value] : input_rows(summary.inputs)) {
+    out += fmt::format("<tr><th class=\"text\">{}</th><td class=\"text\">{}</td></tr>\n", html_escape(label),
+                       html_escape(value));
+  }
+  out += "</table>\n";
+  const std::vector<std::string> warnings = report_warnings(summary);
+  if (!warnings.empty()) {
+    out += "<div class=\"warning\" id=\"warnings\">\n<h2>Warnings</h2>\n<ul>\n";
+    for (const std::string& warning : warnings) {
+      out += "<li>" + html_escape(warning) + "</li>\n";
+    }
+    out += "</ul>\n</div>\n";
+  }
   out += "<h2>Statistics per sea state, heading and criterion</h2>\n" + statistics_tables(summary);
   const std::vector<std::string> failures = failure_lines(summary);
   if (!failures.empty()) {

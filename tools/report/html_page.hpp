@@ -15,7 +15,8 @@ namespace ctvsim::report {
 // TEXT with &, <, >, " and ' escaped for HTML.
 std::string html_escape(const std::string& text);
 
-// The page: the campaign, one statistics table per sea state (percentages), the operability table
+// The page: the campaign, its Inputs (input_rows), the warnings, one statistics table per sea state (percentages; a case with
+// no stored run marked "not run"), the operability table
 // when given, then each plot as its PNG linking to its SVG. A script at its end records on <body>
 // data-plots-shown="shown/total" once the page has loaded (images complete with a natural width),
 // so a headless browser can check that every plot displays.

@@ -7,6 +7,8 @@
 
 namespace ctvsim::report {
 
+std::string sea_state_name(int sea_state_index) { return fmt::format("Sea state {}", sea_state_index); }
+
 std::string sea_state_label(const engine::SeaStateSpec& sea_state) {
   if (sea_state.regular) {
     return fmt::format("H {:g} m, T {:g} s, regular", sea_state.height_m, sea_state.period_s);

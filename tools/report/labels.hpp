@@ -8,6 +8,10 @@
 
 namespace ctvsim::report {
 
+// "Sea state 3": a sea state named by its 0-based index in the campaign, as --sea-state and
+// --series-sea-state take it and the JSON and CSV reports write it.
+std::string sea_state_name(int sea_state_index);
+
 // "Hs 1.75 m, Tp 11.3 s" (irregular) or "H 1.5 m, T 8 s, regular".
 std::string sea_state_label(const engine::SeaStateSpec& sea_state);
 

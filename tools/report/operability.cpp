@@ -63,7 +63,9 @@ std::string failing_criteria(const CaseSummary& c) {
 bool has_operability(const ReportSummary& summary) {
   std::set<int> sea_states;
   for (const CaseSummary& c : summary.cases) {
-    sea_states.insert(c.case_info.sea_state_index);
+    if (!c.not_run()) {
+      sea_states.insert(c.case_info.sea_state_index);
+    }
   }
   return sea_states.size() > 1;
 }
@@ -74,6 +76,9 @@ OperabilityTable operability_table(const ReportSummary& summary) {
   // group -> heading -> height -> the failing criteria (empty: passes every criterion)
   std::map<GroupKey, std::map<double, std::map<double, std::string>>> outcomes;
   for (const CaseSummary& c : summary.cases) {
+    if (c.not_run()) {
+      continue;  // no statistics: neither passing nor failing
+    }
     headings.insert(c.case_info.heading_deg);
     outcomes[group_of(c.case_info.sea_state)][c.case_info.heading_deg][height_of(c.case_info.sea_state)] =
         failing_criteria(c);

@@ -28,13 +28,14 @@ struct OperabilityTable {
   std::vector<OperabilityRow> rows;
 };
 
-// True when the campaign has more than one sea state (an operability table says something).
+// True when more than one sea state has runs (an operability table says something).
 bool has_operability(const ReportSummary& summary);
 
 // The table. For a heading and period group, heights are taken in ascending order and the limit
 // is the largest height such that it and every smaller height tested pass every criterion (mean
 // against limit); if the smallest fails, there is no limit. The criteria that fail at the first
-// failing height are named. A heading missing from a group is empty.
+// failing height are named. Cases not run are left out (a height not run is not tested); a heading
+// missing from a group is empty.
 OperabilityTable operability_table(const ReportSummary& summary);
 
 // The table in Markdown: one row per period group, one column per heading, each cell the limiting

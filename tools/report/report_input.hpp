@@ -7,6 +7,7 @@
 
 #include "engine/case_spec.hpp"
 #include "engine/run_result.hpp"
+#include "tools/report/campaign_inputs.hpp"
 
 namespace ctvsim::report {
 
@@ -34,6 +35,7 @@ struct ReportInput {
   std::string campaign_name;
   std::string fingerprint;               // the campaign's fingerprint in the database
   engine::CriteriaSpec limits;           // slip threshold and the criteria limits of the campaign
+  CampaignInputs inputs;                 // what the campaign simulated, and the database's identity
   std::vector<ReportCase> cases;         // in case_id order
   std::vector<ReportRun> runs;           // ordered by (case_id, seed)
 };

@@ -11,6 +11,7 @@
 #include "tools/report/criteria_catalogue.hpp"
 #include "tools/report/labels.hpp"
 #include "tools/report/operability.hpp"
+#include "tools/report/report_warnings.hpp"
 
 namespace ctvsim::report {
 
@@ -32,7 +33,7 @@ std::vector<std::string> statistic_cells(const CaseSummary& c, const QuantitySum
   return {quantity_label(criterion(q.key)), std::to_string(s.n), std::to_string(c.failed_runs),
           display_number(s.mean, unit), display_number(s.std, unit), display_number(s.p10, unit),
           display_number(s.p90, unit), display_number(s.min, unit), display_number(s.max, unit), ci,
-          display_number(*q.limit, unit), q.pass ? "yes" : "NO"};
+          display_number(*q.limit, unit), c.not_run() ? "not run" : q.pass ? "yes" : "NO"};
 }
 
 const std::array<const char*, 14> kColumns{"sea state", "heading [deg]", "criterion", "n", "failed", "mean",
@@ -66,6 +67,15 @@ std::string csv_field(const std::string& field) {
   return quoted + "\"";
 }
 
+// TEXT for a Markdown table cell: '|' escaped.
+std::string markdown_cell(const std::string& text) {
+  std::string cell;
+  for (char ch : text) {
+    cell += ch == '|' ? std::string("\\|") : std::string(1, ch);
+  }
+  return cell;
+}
+
 // VALUE in display units for CSV: full precision, empty when undefined.
 std::string csv_number(double value, DisplayUnit unit) {
   return std::isfinite(value) ? fmt::format("{}", value * display_factor(unit)) : std::string();
@@ -79,8 +89,8 @@ std::vector<std::string> failure_lines(const ReportSummary& summary) {
     if (c.failed_runs == 0) {
       continue;
     }
-    std::string line = fmt::format("sea state {} ({}), heading {:g} deg: {} of {} runs failed{}:",
-                                   c.case_info.sea_state_index + 1, sea_state_label(c.case_info.sea_state),
+    std::string line = fmt::format("{} ({}), heading {:g} deg: {} of {} runs failed{}:",
+                                   sea_state_name(c.case_info.sea_state_index), sea_state_label(c.case_info.sea_state),
                                    c.case_info.heading_deg, c.failed_runs, c.runs,
                                    c.all_failed() ? " (all: no statistics)" : "");
     const char* separator = " ";
@@ -106,6 +116,9 @@ std::string report_table(const ReportSummary& summary) {
   }
   std::string out = fmt::format("Campaign {} (fingerprint {})\n", summary.campaign_name, summary.fingerprint);
   out += "Friction and lateral criteria in % (lateral: of the bollard pull); pass: mean <= limit.\n\n";
+  for (const std::string& warning : report_warnings(summary)) {
+    out += "Warning: " + warning + "\n\n";
+  }
   auto append_row = [&](const std::vector<std::string>& row) {
     for (std::size_t i = 0; i < row.size(); ++i) {
       // Text columns left-aligned, numbers right-aligned.
@@ -152,7 +165,7 @@ std::string report_csv(const ReportSummary& summary) {
           q.key, display_unit_text(u), std::to_string(s.n), csv_number(s.mean, u), csv_number(s.std, u),
           csv_number(s.p10, u), csv_number(s.p90, u), csv_number(s.min, u), csv_number(s.max, u),
           csv_number(s.ci95_low, u), csv_number(s.ci95_high, u), csv_number(*q.limit, u),
-          q.pass ? "true" : "false"};
+          c.not_run() ? "" : q.pass ? "true" : "false"};
       for (std::size_t i = 0; i < fields.size(); ++i) {
         out += csv_field(fields[i]) + (i + 1 < fields.size() ? "," : "\n");
       }
@@ -166,11 +179,23 @@ std::string report_markdown(const ReportSummary& summary) {
                                 "in % (lateral: of the bollard pull); a criterion passes when its mean over the "
                                 "runs is at most its limit.\n",
                                 summary.campaign_name, summary.fingerprint);
+  out += "\n## Inputs\n\n| input | value |\n|---|---|\n";
+  for (const auto& [label, value] : input_rows(summary.inputs)) {
+    out += fmt::format("| {} | {} |\n", markdown_cell(label), markdown_cell(value));
+  }
+  const std::vector<std::string> warnings = report_warnings(summary);
+  if (!warnings.empty()) {
+    out += "\n## Warnings\n\n";
+    for (const std::string& warning : warnings) {
+      out += "- " + warning + "\n";
+    }
+  }
   int current_sea_state = -1;
   for (const CaseSummary& c : summary.cases) {
     if (c.case_info.sea_state_index != current_sea_state) {
       current_sea_state = c.case_info.sea_state_index;
-      out += fmt::format("\n## Sea state {}: {}\n\n", current_sea_state + 1, sea_state_label(c.case_info.sea_state));
+      out += fmt::format("\n## {}: {}\n\n", sea_state_name(current_sea_state),
+                         sea_state_label(c.case_info.sea_state));
       for (std::size_t i = 1; i < kColumns.size(); ++i) {
         out += fmt::format("| {} ", kColumns[i]);
       }

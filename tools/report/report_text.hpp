@@ -12,15 +12,16 @@ namespace ctvsim::report {
 // count of each failure kind ("sea state 1 (...), heading 90 deg: 5 of 5 runs failed (all): 5 x diverged").
 std::vector<std::string> failure_lines(const ReportSummary& summary);
 
-// A fixed-width text table: one row per (sea state, heading, criterion), friction and lateral in %,
-// then the failure lines.
+// A fixed-width text table: the warnings, one row per (sea state, heading, criterion), friction and
+// lateral in %, pass "yes", "NO" or "not run" (a case with no stored run), then the failure lines.
 std::string report_table(const ReportSummary& summary);
 
 // CSV with a header row, one row per (sea state, heading, criterion), in the table's display units
-// (named in the `unit` column: "%" or "deg"); undefined statistics as empty fields.
+// (named in the `unit` column: "%" or "deg"); undefined statistics, and pass of a case not run, as
+// empty fields.
 std::string report_csv(const ReportSummary& summary);
 
-// A Markdown document: the campaign, one table per sea state, the operability table when there are
+// A Markdown document: the campaign, its Inputs (input_rows), the warnings, one table per sea state, the operability table when there are
 // several sea states, then the failure lines.
 std::string report_markdown(const ReportSummary& summary);
 

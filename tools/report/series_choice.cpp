@@ -55,8 +55,8 @@ ReportRun chosen_run(const ReportInput& input, int sea_state_index, double headi
 std::string run_label(const ReportInput& input, const ReportRun& run) {
   for (const ReportCase& c : input.cases) {
     if (c.case_id == run.case_id) {
-      return fmt::format("{}, heading {:g} deg, seed {} (friction {:.1f}%)", sea_state_label(c.sea_state),
-                         c.heading_deg, run.seed, 100.0 * run.criteria.friction);
+      return fmt::format("{} ({}), heading {:g} deg, seed {} (friction {:.1f}%)", sea_state_name(c.sea_state_index),
+                         sea_state_label(c.sea_state), c.heading_deg, run.seed, 100.0 * run.criteria.friction);
     }
   }
   return fmt::format("case {}, seed {}", run.case_id, run.seed);

@@ -55,7 +55,7 @@ double quantile_type7(std::span<const double> sorted, double p) {
   return sorted[below] + (h - static_cast<double>(below)) * (sorted[below + 1] - sorted[below]);
 }
 
-SampleStatistics summarise_sample(std::span<const double> values) {
+SampleStatistics summarise_sample(std::span<const double> values, ValueRange range) {
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) {
       throw std::invalid_argument("summarise_sample: value " + std::to_string(i) + " is not finite");
@@ -73,8 +73,8 @@ SampleStatistics summarise_sample(std::span<const double> values) {
   s.max = sorted.empty() ? kNaN : sorted.back();
   if (s.n >= 2) {
     const double half_width = scheduler::student_t_quantile(0.975, s.n - 1.0) * s.std / std::sqrt(static_cast<double>(s.n));
-    s.ci95_low = s.mean - half_width;
-    s.ci95_high = s.mean + half_width;
+    s.ci95_low = std::max(s.mean - half_width, range.lowest);
+    s.ci95_high = std::min(s.mean + half_width, range.highest);
   } else {
     s.ci95_low = kNaN;
     s.ci95_high = kNaN;

@@ -1,6 +1,7 @@
 // Statistics of one criterion over the runs of one case (docs/design/PHYSICS.md section 6).
 #pragma once
 
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -19,6 +20,12 @@ struct SampleStatistics {
   double ci95_high = 0.0;
 };
 
+// The values a quantity can take; the confidence interval of its mean is clipped to it.
+struct ValueRange {
+  double lowest = -std::numeric_limits<double>::infinity();
+  double highest = std::numeric_limits<double>::infinity();
+};
+
 // Arithmetic mean of VALUES (NaN when empty).
 double sample_mean(std::span<const double> values);
 
@@ -29,8 +36,9 @@ double sample_std(std::span<const double> values);
 // statistics, Hyndman and Fan's type 7 (R's default): h = (n - 1) p, x[floor h] + (h - floor h)(x[floor h + 1] - x[floor h]).
 double quantile_type7(std::span<const double> sorted, double p);
 
-// Every statistic of VALUES (any order); throws std::invalid_argument for a non-finite value.
-SampleStatistics summarise_sample(std::span<const double> values);
+// Every statistic of VALUES (any order), the 95% confidence interval clipped to RANGE (a fraction's
+// interval stays in [0, 1] however few the runs); throws std::invalid_argument for a non-finite value.
+SampleStatistics summarise_sample(std::span<const double> values, ValueRange range = {});
 
 // Running mean and standard deviation after each value, in order (convergence against run count).
 struct RunningStatistics {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "store/reader.hpp"
+#include "tools/report/results_fingerprint.hpp"
 
 namespace ctvsim::report {
 
@@ -45,6 +46,11 @@ ReportInput load_report_input(const std::filesystem::path& db) {
   input.campaign_name = campaign.name;
   input.fingerprint = campaign.fingerprint;
   input.limits = criteria_limits_from_json(campaign.resolved_json);
+  input.inputs = campaign_inputs_from_json(campaign.resolved_json);
+  input.inputs.runs_per_case = campaign.runs_per_case;
+  input.inputs.ctvsim_version = campaign.version;
+  input.inputs.created_utc = campaign.created_utc;
+  input.inputs.campaign_fingerprint = campaign.fingerprint;
   for (const store::CaseRecord& c : campaign.cases) {
     ReportCase rc;
     rc.case_id = c.case_id;
@@ -63,6 +69,7 @@ ReportInput load_report_input(const std::filesystem::path& db) {
   for (const store::StoredRun& r : store::read_runs(db)) {
     input.runs.push_back(ReportRun{r.case_id, r.key.run_seed, r.status, r.failure_reason, r.criteria, r.has_series});
   }
+  input.inputs.results_fingerprint = results_fingerprint(input.runs);
   return input;
 }
 

@@ -17,7 +17,8 @@ namespace ctvsim::report {
 // std::invalid_argument when the text is not JSON or a present key is not a positive number.
 engine::CriteriaSpec criteria_limits_from_json(const std::string& resolved_json);
 
-// The campaign, its cases and every run of database DB (opened read-only); throws store::StoreError
+// The campaign, its cases and every run of database DB (opened read-only), with the Inputs the
+// reports state (campaign_inputs_from_json, the database's version, creation time and fingerprints); throws store::StoreError
 // when DB is missing, not a ctvsim results database or of a newer schema.
 ReportInput load_report_input(const std::filesystem::path& db);
 

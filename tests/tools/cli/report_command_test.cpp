@@ -127,6 +127,44 @@ void write_database(const fs::path& db, int all_failed_headings = 0) {
   database.write_batch(results);
 }
 
+// The resolved campaign of the shard database: the inputs the report must state.
+constexpr const char* kShardResolvedJson = R"({"name": "shard", "runs_per_case": 4,
+  "vessel": {"source_file": "vessels/ctv25.json", "name": "ctv25", "propulsion": {"bollard_pull_t": 17.5, "bollard_pull_N": 171675.0}},
+  "landing": {"source_file": "landings/monopile6.json", "name": "monopile6", "contact": {"mu_static": 0.8, "mu_dynamic": 0.6}},
+  "sea_states": [{"hs_m": 1.75, "tp_s": 11.3, "gamma": 3.3, "spreading_s": 10}],
+  "simulation": {"duration_s": 600, "ramp_s": 30, "dt_s": 0.01}, "waves": {"energy_cut": 0.002},
+  "operation": {"thrust_fraction": 0.7}, "criteria": {"friction_limit": 0.05}, "early_stop": null})";
+
+// Writes the database one shard of a two-heading campaign leaves: 4 runs at heading 0, none at 90.
+void write_shard_database(const fs::path& db) {
+  store::CampaignRecord campaign;
+  campaign.name = "shard";
+  campaign.fingerprint = "5a4d";
+  campaign.resolved_json = kShardResolvedJson;
+  campaign.runs_per_case = 4;
+  for (int h = 0; h < 2; ++h) {
+    store::CaseRecord c;
+    c.case_id = h;
+    c.heading_index = h;
+    c.heading_deg = 90.0 * h;
+    c.hs_m = 1.75;
+    c.tp_s = 11.3;
+    c.gamma = 3.3;
+    c.spreading_s = 10.0;
+    campaign.cases.push_back(c);
+  }
+  std::vector<engine::RunResult> results;
+  for (int seed = 0; seed < 4; ++seed) {
+    engine::RunResult r;
+    r.key = engine::JobKey{0, 0, 0, 0.0, static_cast<std::uint64_t>(seed)};
+    r.criteria.friction = seed == 0 ? 0.1 : 0.0;
+    r.criteria.roll_rms_deg = 0.5;
+    results.push_back(r);
+  }
+  store::ResultsDatabase database(db, campaign, store::OpenPolicy::replace, "9.8.7-test");
+  database.write_batch(results);
+}
+
 }  // namespace
 
 TEST_CASE("ctvsim report: JSON statistics equal an independent computation from the raw rows") {
@@ -183,12 +221,12 @@ TEST_CASE("ctvsim report: table, CSV and Markdown in percent; --plots writes the
   const Outcome table = run_ctvsim("report results.sqlite", dir);
   CHECK(table.exit_code == 0);
   CHECK(table.out.find("Friction Gamma_f [%]") != std::string::npos);
-  CHECK(run_ctvsim("report results.sqlite --format markdown", dir).out.find("## Sea state 1") != std::string::npos);
+  CHECK(run_ctvsim("report results.sqlite --format markdown", dir).out.find("## Sea state 0") != std::string::npos);
 
   const Outcome plots = run_ctvsim("report results.sqlite --plots site", dir);
   REQUIRE(plots.exit_code == 0);
-  for (const char* file : {"index.html", "p_plot_sea_state_1.png", "p_plot_sea_state_1.svg",
-                           "convergence_sea_state_1.png", "time_series.png", "time_series.svg"}) {
+  for (const char* file : {"index.html", "p_plot_sea_state_0.png", "p_plot_sea_state_0.svg",
+                           "convergence_sea_state_0.png", "time_series.png", "time_series.svg"}) {
     CHECK_MESSAGE(fs::exists(dir / "site" / file), file);
   }
   CHECK_FALSE(fs::exists(dir / "site" / "operability.png"));
@@ -249,7 +287,7 @@ TEST_CASE("ctvsim report: a heading whose runs all failed is reported as all-fai
 
   const Outcome plots = run_ctvsim("report results.sqlite --plots site", dir);
   CHECK_MESSAGE(plots.exit_code == 0, plots.err);
-  for (const char* file : {"index.html", "p_plot_sea_state_1.png", "convergence_sea_state_1.png", "time_series.png"}) {
+  for (const char* file : {"index.html", "p_plot_sea_state_0.png", "convergence_sea_state_0.png", "time_series.png"}) {
     CHECK_MESSAGE(fs::exists(dir / "site" / file), file);
   }
   CHECK(read_text(dir / "site" / "index.html").find("5 of 5 runs failed (all: no statistics)") != std::string::npos);
@@ -259,7 +297,7 @@ TEST_CASE("ctvsim report: a heading whose runs all failed is reported as all-fai
   write_database(dir / "all-failed.sqlite", 2);
   const Outcome all = run_ctvsim("report all-failed.sqlite --plots all-site", dir);
   CHECK_MESSAGE(all.exit_code == 0, all.err);
-  CHECK(fs::exists(dir / "all-site" / "convergence_sea_state_1.png"));
+  CHECK(fs::exists(dir / "all-site" / "convergence_sea_state_0.png"));
   CHECK(all.out.find("heading 0 deg: 5 of 5 runs failed (all: no statistics)") != std::string::npos);
   fs::remove_all(dir);
 }
@@ -300,5 +338,55 @@ TEST_CASE("ctvsim hydro rao --plot and irf --plot draw with the report's figures
     return h;
   };
   CHECK(png_height(read_text(dir / "rao.png")) > 2 * png_height(read_text(dir / "heave.png")));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("ctvsim report: a shard's database states its inputs, lists the case not run and warns of the missing runs") {
+  const fs::path dir = make_temp_dir();
+  write_shard_database(dir / "shard.sqlite");
+  const Outcome json = run_ctvsim("report shard.sqlite --format json", dir);
+  REQUIRE(json.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  const nlohmann::json& in = j["inputs"];
+  CHECK(in["vessel"]["name"] == "ctv25");
+  CHECK(in["vessel"]["file"] == "vessels/ctv25.json");
+  CHECK(in["landing"]["name"] == "monopile6");
+  CHECK(in["landing"]["mu_static"] == 0.8);
+  CHECK(in["landing"]["mu_dynamic"] == 0.6);
+  CHECK(in["thrust_fraction"] == 0.7);
+  CHECK(in["bollard_pull_N"] == 171675.0);
+  CHECK(in["duration_s"] == 600.0);
+  CHECK(in["dt_s"] == 0.01);
+  CHECK(in["energy_cut"] == 0.002);
+  CHECK(in["spreading_s"] == nlohmann::json::array({10.0}));
+  CHECK(in["runs_per_case"] == 4);
+  CHECK(in["ctvsim_version"] == "9.8.7-test");
+  CHECK(in["created_utc"].get<std::string>().size() == 20);  // 2026-12-20T07:00:00Z
+  CHECK(in["campaign_fingerprint"] == "5a4d");
+  CHECK(in["results_fingerprint"].get<std::string>().size() == 16);
+  CHECK(j["missing_runs"] == 4);
+  CHECK(j["cases"][1]["not_run"] == true);
+  CHECK(j["cases"][1]["criteria"]["friction"]["pass"].is_null());
+  // Friction 0.1, 0, 0, 0: the Student interval would reach below 0.
+  const nlohmann::json& ci = j["cases"][0]["criteria"]["friction"]["ci95"];
+  CHECK(ci[0] == 0.0);
+  CHECK(ci[1].get<double>() > 0.025);
+
+  const Outcome md = run_ctvsim("report shard.sqlite --format markdown", dir);
+  REQUIRE(md.exit_code == 0);
+  CHECK(md.out.find("## Inputs") != std::string::npos);
+  CHECK(md.out.find("| Thrust | 0.7 of the bollard pull, 171.675 kN |") != std::string::npos);
+  CHECK(md.out.find("| Friction coefficient mu (static / dynamic) | 0.8 / 0.6 |") != std::string::npos);
+  CHECK(md.out.find("| Landing | monopile6 (landings/monopile6.json) |") != std::string::npos);
+  CHECK(md.out.find("4 of 8 runs (4 per case x 2 cases) are not in the database") != std::string::npos);
+  CHECK(md.out.find("| 90 | Friction Gamma_f [%] | 0 | 0 |") != std::string::npos);
+  CHECK(md.out.find("not run |") != std::string::npos);
+
+  const Outcome plots = run_ctvsim("report shard.sqlite --plots site", dir);
+  REQUIRE(plots.exit_code == 0);
+  const std::string html = read_text(dir / "site" / "index.html");
+  CHECK(html.find("<h2 id=\"inputs\">Inputs</h2>") != std::string::npos);
+  CHECK(html.find("<td class=\"text\">0.7 of the bollard pull, 171.675 kN</td>") != std::string::npos);
+  CHECK(html.find("<td class=\"notrun\">not run</td>") != std::string::npos);
   fs::remove_all(dir);
 }

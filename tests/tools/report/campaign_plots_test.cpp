@@ -14,13 +14,13 @@ TEST_CASE("P-plots: one file per sea state with the four criteria side by side")
   const testing::ScratchDir dir;
   const std::vector<PlotFile> files = write_p_plots(summarise_report(input), dir.path());
   REQUIRE(files.size() == 2);
-  CHECK(files[0].stem == "p_plot_sea_state_1");
-  CHECK(files[1].stem == "p_plot_sea_state_2");
-  CHECK(files[1].title == "P-plots, Hs 1.75 m, Tp 11.3 s");
-  const testing::PngImage png(dir.path() / "p_plot_sea_state_1.png");
+  CHECK(files[0].stem == "p_plot_sea_state_0");
+  CHECK(files[1].stem == "p_plot_sea_state_1");
+  CHECK(files[1].title == "P-plots, Sea state 1: Hs 1.75 m, Tp 11.3 s");
+  const testing::PngImage png(dir.path() / "p_plot_sea_state_0.png");
   CHECK(png.width() == 4 * 380);
   CHECK(png.find(colours::kRed, 0.1).count > 100);
-  CHECK(testing::is_svg(dir.path() / "p_plot_sea_state_2.svg"));
+  CHECK(testing::is_svg(dir.path() / "p_plot_sea_state_1.svg"));
 }
 
 TEST_CASE("convergence plots: one file per sea state, a line per heading in each of eight panels") {
@@ -28,8 +28,8 @@ TEST_CASE("convergence plots: one file per sea state, a line per heading in each
   const testing::ScratchDir dir;
   const std::vector<PlotFile> files = write_convergence_plots(input, dir.path());
   REQUIRE(files.size() == 2);
-  CHECK(files[0].stem == "convergence_sea_state_1");
-  const testing::PngImage png(dir.path() / "convergence_sea_state_1.png");
+  CHECK(files[0].stem == "convergence_sea_state_0");
+  const testing::PngImage png(dir.path() / "convergence_sea_state_0.png");
   CHECK(png.width() == 1000);
   // Three headings: the first three palette colours are all drawn.
   for (std::size_t i = 0; i < 3; ++i) {

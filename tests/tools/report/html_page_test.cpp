@@ -28,13 +28,13 @@ TEST_CASE("the page shows every plot, a table per sea state and escapes the camp
   ReportInput input = testing::sample_input();
   input.campaign_name = "<script>alert(1)</script>";
   const ReportSummary summary = summarise_report(input);
-  const std::vector<PlotFile> plots{{"p_plot_sea_state_1", "P-plots", "how to read"}, {"time_series", "Series", "c"}};
+  const std::vector<PlotFile> plots{{"p_plot_sea_state_0", "P-plots", "how to read"}, {"time_series", "Series", "c"}};
   const std::string html = index_html(summary, operability_table(summary), plots);
   CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);
   CHECK(html.find("<script>alert(1)</script>") == std::string::npos);
   CHECK(html.find("&lt;script&gt;alert(1)&lt;/script&gt;") != std::string::npos);
   CHECK(count_of(html, "<img ") == 2);
-  CHECK(html.find("<img src=\"p_plot_sea_state_1.png\"") != std::string::npos);
+  CHECK(html.find("<img src=\"p_plot_sea_state_0.png\"") != std::string::npos);
   CHECK(html.find("href=\"time_series.svg\"") != std::string::npos);
   CHECK(count_of(html, "<h3>Sea state") == 2 + 2);  // statistics and figures tables
   // 6 cases x 4 criteria rows, each with a pass cell.

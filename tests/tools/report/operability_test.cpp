@@ -20,6 +20,7 @@ CaseSummary case_of(int sea_state, double hs, double tp, double heading, bool pa
   QuantitySummary q;
   q.key = "friction";
   q.stats.n = 10;
+  c.runs = 10;
   q.limit = 0.05;
   q.pass = passes;
   c.criteria = {q};

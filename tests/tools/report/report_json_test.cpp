@@ -21,7 +21,7 @@ TEST_CASE("JSON has the INTERFACE.md keys in order, with fractions") {
     keys.push_back(item.key());
   }
   CHECK(keys == std::vector<std::string>{"sea_state", "heading_deg", "runs", "failed_runs", "ok_runs", "all_failed",
-                                         "failure_reasons", "criteria", "figures"});
+                                         "not_run", "failure_reasons", "criteria", "figures"});
   CHECK(c["ok_runs"] == 6);
   CHECK(c["all_failed"] == false);
   CHECK(c["failure_reasons"].empty());

@@ -44,9 +44,11 @@ TEST_CASE("table: percentages with the unit in the criterion column") {
   CHECK(table.find("Friction, Carbon Trust form [%]") != std::string::npos);
   CHECK(table.find("Roll RMS Gamma_r [deg]") != std::string::npos);
   CHECK(table.find("2.50") != std::string::npos);
-  // Title, note, blank, header, rule, 24 rows; then blank, heading and one line of failed runs.
-  CHECK(lines_of(table).size() == 3 + 2 + 24 + 3);
-  CHECK(table.find("  sea state 2 (Hs 1.75 m, Tp 11.3 s), heading 90 deg: 1 of 6 runs failed: 1 x diverged\n") !=
+  // Title, note, blank, the low-n warning and a blank, header, rule, 24 rows; then blank, heading and
+  // one line of failed runs.
+  CHECK(lines_of(table).size() == 3 + 2 + 2 + 24 + 3);
+  CHECK(table.find("Warning: 6 cases have fewer than 10 successful runs (smallest n = 5)") != std::string::npos);
+  CHECK(table.find("  Sea state 1 (Hs 1.75 m, Tp 11.3 s), heading 90 deg: 1 of 6 runs failed: 1 x diverged\n") !=
         std::string::npos);
 }
 
@@ -54,8 +56,8 @@ TEST_CASE("markdown: one table per sea state, failures in bold") {
   ReportInput input = testing::sample_input();
   input.limits.friction_limit = 0.03;
   const std::string md = report_markdown(summarise_report(input));
-  CHECK(md.find("## Sea state 1: Hs 1 m, Tp 11.3 s") != std::string::npos);
-  CHECK(md.find("## Sea state 2: Hs 1.75 m, Tp 11.3 s") != std::string::npos);
+  CHECK(md.find("## Sea state 0: Hs 1 m, Tp 11.3 s") != std::string::npos);
+  CHECK(md.find("## Sea state 1: Hs 1.75 m, Tp 11.3 s") != std::string::npos);
   CHECK(md.find("**no**") != std::string::npos);
   CHECK(md.find("| 45 | Friction Gamma_f [%] | 6 | 0 | 2.50 |") != std::string::npos);
   CHECK(md.find("| 45 | Friction, Carbon Trust form [%] | 6 | 0 | 0.75 |") != std::string::npos);

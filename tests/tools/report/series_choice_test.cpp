@@ -21,7 +21,7 @@ TEST_CASE("the worst run is the ok run with a series and the largest friction") 
   REQUIRE(worst.has_value());
   CHECK(worst->case_id == 5);
   CHECK(worst->seed == 1);
-  CHECK(run_label(input, *worst) == "Hs 1.75 m, Tp 11.3 s, heading 90 deg, seed 1 (friction 4.2%)");
+  CHECK(run_label(input, *worst) == "Sea state 1 (Hs 1.75 m, Tp 11.3 s), heading 90 deg, seed 1 (friction 4.2%)");
 }
 
 TEST_CASE("a chosen run must exist and have a series") {

@@ -82,3 +82,21 @@ TEST_CASE("running statistics equal the two-pass statistics of every prefix") {
     CHECK(r.std[k] == doctest::Approx(sample_std(prefix)).epsilon(1e-12));
   }
 }
+
+TEST_CASE("the confidence interval is clipped to the quantity's range, the other statistics are not") {
+  // Four runs without a slide and one at 20%: mean 0.04, std sqrt(0.008), t(0.975, 4) = 2.7764451052.
+  const std::vector<double> x{0.0, 0.0, 0.0, 0.0, 0.2};
+  const double half_width = 2.7764451052 * std::sqrt(0.008) / std::sqrt(5.0);
+  const SampleStatistics free = summarise_sample(x);
+  CHECK(free.ci95_low == doctest::Approx(0.04 - half_width).epsilon(1e-9));
+  CHECK(free.ci95_low < 0.0);  // the unclipped interval leaves the range of a fraction
+  const SampleStatistics clipped = summarise_sample(x, ValueRange{0.0, 1.0});
+  CHECK(clipped.ci95_low == 0.0);
+  CHECK(clipped.ci95_high == doctest::Approx(0.04 + half_width).epsilon(1e-9));
+  CHECK(clipped.mean == free.mean);
+  CHECK(clipped.std == free.std);
+  // A sample near 1 is clipped from above.
+  const SampleStatistics high = summarise_sample(std::vector<double>{1.0, 1.0, 1.0, 1.0, 0.8}, ValueRange{0.0, 1.0});
+  CHECK(high.ci95_high == 1.0);
+  CHECK(high.ci95_low == doctest::Approx(0.96 - half_width).epsilon(1e-9));
+}
