@@ -15,4 +15,9 @@ struct ExtraDamping {
 // The extra damping force for velocity V (m/s, rad/s), N and N m.
 Vector6d extra_damping_force(const ExtraDamping& damping, const Vector6d& v);
 
+// The linear coefficient that dissipates, over one cycle of the harmonic motion x = X sin(omega t)
+// of amplitude AMPLITUDE (m or rad) at OMEGA_RAD_S, the same energy as the quadratic damper
+// QUADRATIC |v| v: b_eq = 8 / (3 pi) omega X b2 (Lorentz's equivalent linearisation).
+double equivalent_linear_damping(double quadratic, double omega_rad_s, double amplitude);
+
 }  // namespace ctvsim::hydro

@@ -11,5 +11,6 @@ add_library(ctvsim_campaign STATIC
   sea_state_reader.cpp
   validation_error.cpp
   vessel_reader.cpp
+  vessel_file.cpp
 )
 target_link_libraries(ctvsim_campaign PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen ctvsim_waves ctvsim_hydro ctvsim_contact)

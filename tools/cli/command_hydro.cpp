@@ -13,6 +13,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "physics/hydro/damping.hpp"
 #include "physics/hydro/database.hpp"
 #include "physics/hydro/natural_frequency.hpp"
 #include "physics/hydro/radiation_fit.hpp"
@@ -23,6 +24,7 @@
 #include "physics/hydro/rigid_body_mass.hpp"
 #include "physics/hydro/wamit_reader.hpp"
 #include "physics/waves/heading.hpp"
+#include "tools/campaign/vessel_file.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/report/line_plot.hpp"
 #include "tools/report/rao_plot.hpp"
@@ -32,6 +34,11 @@ namespace {
 
 using nlohmann::json;
 constexpr double kPi = std::numbers::pi;
+
+// The roll amplitude at which `hydro rao --vessel` linearises the vessel's quadratic roll damping by
+// default: 3 deg, the Carbon Trust roll limit (an RMS), so the damping is that of a vessel working
+// near the limit.
+constexpr double kRollLinearisationAmplitude_deg = 3.0;
 
 // Options shared by the three subcommands.
 struct HydroArgs {
@@ -52,6 +59,8 @@ struct HydroArgs {
   std::vector<double> headings_deg;
   std::string plot_dof;
   std::optional<double> k33, k44, k55, k35;
+  std::string vessel;                                            // rao: vessel file instead of the mass and restoring flags
+  double roll_amplitude_deg = kRollLinearisationAmplitude_deg;   // rao --vessel: amplitude of the roll linearisation
 };
 
 // The database of ARGS and its selected body's view.
@@ -300,12 +309,81 @@ std::vector<report::RaoCurve> rao_curves(const std::vector<HeadingRaos>& raos, c
   return curves;
 }
 
-// Prints the RAOs of the free DOFs (amplitude and phase) at each heading asked for and their natural frequencies.
-void run_rao(const HydroArgs& args) {
-  if (args.cog_m.size() != 3 || args.gyration_m.size() != 3) {
-    throw std::invalid_argument("--cog-m and --gyration-m need three comma-separated values");
+// The flags of ARGS that give the vessel's mass, centre of gravity, gyration or restoring, comma-separated.
+std::string vessel_flags_given(const HydroArgs& args) {
+  std::string given;
+  const auto add = [&given](bool present, const char* flag) {
+    if (present) given += (given.empty() ? "" : ", ") + std::string(flag);
+  };
+  add(args.mass_kg > 0.0, "--mass-kg");
+  add(!args.cog_m.empty(), "--cog-m");
+  add(!args.gyration_m.empty(), "--gyration-m");
+  add(args.k33.has_value(), "--k33");
+  add(args.k44.has_value(), "--k44");
+  add(args.k55.has_value(), "--k55");
+  add(args.k35.has_value(), "--k35");
+  return given;
+}
+
+// How the vessel file's roll damping entered the RAOs.
+struct RollDampingUsed {
+  double quadratic = 0.0;          // b2 of the file, N m s^2/rad^2
+  double linear = 0.0;             // b1 of the file, N m s/rad
+  double omega_rad_s = 0.0;        // frequency of the linearisation (the roll natural frequency)
+  double amplitude_deg = 0.0;      // roll amplitude of the linearisation
+  double equivalent = 0.0;         // b1 + 8 / (3 pi) omega X b2, N m s/rad, added to B44
+};
+
+// The system of a vessel file: its mass about G, restoring overrides on BODY's hydrostatics, and its
+// extra damping linearised (linear terms as they are; roll's quadratic term at the roll natural
+// frequency and ARGS.roll_amplitude_deg). Throws for a quadratic term on any other DOF.
+hydro::RaoSystem vessel_system(const HydroArgs& args, const hydro::BodyHydro& body, RollDampingUsed& roll) {
+  engine::SiteSpec site;
+  site.water_density_kg_m3 = args.rho_kg_m3;
+  if (args.g_m_s2) site.gravity_m_s2 = *args.g_m_s2;
+  const engine::VesselSpec vessel = campaign::load_vessel_file(args.vessel, site);
+  hydro::RaoSystem sys;
+  sys.mass = hydro::rigid_body_mass_matrix(vessel.mass.mass_kg, vessel.mass.cog_B_m, vessel.mass.inertia_G_kg_m2);
+  const hydro::RestoringOverrides ov{vessel.restoring.K33_N_m, vessel.restoring.K44_N_m_rad,
+                                     vessel.restoring.K55_N_m_rad, vessel.restoring.K35_N_rad};
+  sys.restoring = hydro::restoring_matrix(body.restoring, ov);
+  sys.lock_point_m = args.lock_at == "cog" ? vessel.mass.cog_B_m : Eigen::Vector3d::Zero();
+  for (int d = 0; d < 6; ++d) {
+    const auto i = static_cast<std::size_t>(d);
+    sys.extra_linear_damping(d, d) = vessel.damping.linear[i];
+    if (d != 3 && vessel.damping.quadratic[i] != 0.0) {
+      throw std::invalid_argument(fmt::format("--vessel {}: damping.quadratic.{} = {:g}: hydro rao linearises the roll's "
+                                              "quadratic damping only", args.vessel, hydro::dof_name(d),
+                                              vessel.damping.quadratic[i]));
+    }
   }
-  const auto [db, body] = load(args);
+  roll.quadratic = vessel.damping.quadratic[3];
+  roll.linear = vessel.damping.linear[3];
+  roll.amplitude_deg = args.roll_amplitude_deg;
+  roll.equivalent = roll.linear;
+  if (roll.quadratic != 0.0) {
+    hydro::DofMask free{false, false, false, false, false, false};
+    for (int d : args.free_dofs) {
+      if (d >= 1 && d <= 6) free[static_cast<std::size_t>(d - 1)] = true;
+    }
+    const auto wn = hydro::natural_frequencies(body, sys.mass, sys.restoring, free, sys.lock_point_m);
+    if (!free[3] || !wn[3]) {
+      throw std::invalid_argument(fmt::format("--vessel {}: the roll damping is quadratic and is linearised at the roll "
+                                              "natural frequency, which {}", args.vessel,
+                                              free[3] ? "lies outside the database's frequencies" : "needs roll free (--free-dofs 4)"));
+    }
+    roll.omega_rad_s = *wn[3];
+    roll.equivalent += hydro::equivalent_linear_damping(roll.quadratic, roll.omega_rad_s, roll.amplitude_deg * kPi / 180.0);
+    sys.extra_linear_damping(3, 3) = roll.equivalent;
+  }
+  return sys;
+}
+
+// The system of the flags --mass-kg, --cog-m, --gyration-m and --k33 .. --k35 (no extra damping).
+hydro::RaoSystem flag_system(const HydroArgs& args, const hydro::BodyHydro& body) {
+  if (args.mass_kg <= 0.0 || args.cog_m.size() != 3 || args.gyration_m.size() != 3) {
+    throw std::invalid_argument("give --vessel FILE, or --mass-kg, --cog-m x,y,z and --gyration-m rxx,ryy,rzz");
+  }
   hydro::RaoSystem sys;
   sys.mass = hydro::rigid_body_mass_matrix(args.mass_kg, Eigen::Vector3d(args.cog_m[0], args.cog_m[1], args.cog_m[2]),
                                            Eigen::Vector3d(args.gyration_m[0], args.gyration_m[1], args.gyration_m[2]));
@@ -313,6 +391,24 @@ void run_rao(const HydroArgs& args) {
   sys.restoring = hydro::restoring_matrix(body.restoring, ov);
   sys.lock_point_m = args.lock_at == "cog" ? Eigen::Vector3d(args.cog_m[0], args.cog_m[1], args.cog_m[2])
                                            : Eigen::Vector3d::Zero();
+  return sys;
+}
+
+// Prints the RAOs of the free DOFs (amplitude and phase) at each heading asked for and their natural frequencies.
+void run_rao(const HydroArgs& args) {
+  if (!args.vessel.empty() && !vessel_flags_given(args).empty()) {
+    throw std::invalid_argument("--vessel and " + vessel_flags_given(args) +
+                                " both give the vessel's mass or restoring: use the file or the flags, not both");
+  }
+  const auto [db, body] = load(args);
+  std::optional<RollDampingUsed> roll;
+  hydro::RaoSystem sys;
+  if (args.vessel.empty()) {
+    sys = flag_system(args, body);
+  } else {
+    roll.emplace();
+    sys = vessel_system(args, body, *roll);
+  }
   sys.free = {false, false, false, false, false, false};
   for (int d : args.free_dofs) {
     if (d < 1 || d > 6) throw std::invalid_argument("--free-dofs: DOF " + std::to_string(d) + " outside 1..6");
@@ -357,6 +453,14 @@ void run_rao(const HydroArgs& args) {
     j["source"] = db.source;
     j["body"] = args.body;
     j["lock_point_m"] = vector_json(sys.lock_point_m);
+    if (roll) {
+      j["vessel"] = {{"file", args.vessel},
+                     {"roll_damping", {{"linear_N_m_s_rad", roll->linear},
+                                       {"quadratic_N_m_s2_rad2", roll->quadratic},
+                                       {"linearised_at_omega_rad_s", roll->quadratic != 0.0 ? json(roll->omega_rad_s) : json(nullptr)},
+                                       {"linearised_at_amplitude_deg", roll->quadratic != 0.0 ? json(roll->amplitude_deg) : json(nullptr)},
+                                       {"equivalent_linear_N_m_s_rad", roll->equivalent}}}};
+    }
     if (!several) {
       j["heading_deg"] = raos.front().heading_deg;
       j["beta_deg"] = raos.front().beta_rad * 180.0 / kPi;
@@ -398,6 +502,10 @@ void run_rao(const HydroArgs& args) {
       }
     }
     std::fputs(out.c_str(), stdout);
+    if (roll && roll->quadratic != 0.0) {
+      std::fprintf(stderr, "roll damping %g N m s^2/rad^2 linearised at %.4f rad/s and %g deg: %g N m s/rad\n", roll->quadratic,
+                   roll->omega_rad_s, roll->amplitude_deg, roll->equivalent);
+    }
     for (int d = 0; d < 6; ++d) {
       const auto& w = wn[static_cast<std::size_t>(d)];
       if (sys.free[static_cast<std::size_t>(d)]) {
@@ -478,9 +586,20 @@ void add_hydro_command(CLI::App& app, int& exit_code) {
 
   auto* rao = cmd->add_subcommand("rao", "frequency-domain RAOs of the free DOFs and their natural frequencies");
   add_common(rao, rao_args);
-  rao->add_option("--mass-kg", rao_args.mass_kg, "Vessel mass, kg")->required()->check(CLI::PositiveNumber);
-  rao->add_option("--cog-m", rao_args.cog_m, "Centre of gravity x,y,z in the body frame, m")->required()->delimiter(',')->expected(3);
-  rao->add_option("--gyration-m", rao_args.gyration_m, "Radii of gyration rxx,ryy,rzz about G, m")->required()->delimiter(',')->expected(3);
+  auto* vessel = rao->add_option(
+      "--vessel", rao_args.vessel,
+      "Vessel file (ctvsim.vessel/1): mass, centre of gravity, inertia, restoring and extra damping instead of "
+      "--mass-kg, --cog-m, --gyration-m and --k33..--k35 (not both). Linear damping is added to B(w); the quadratic "
+      "roll damping b2 |v| v is linearised by equal energy per cycle, b_eq = 8/(3 pi) omega X b2, at the roll "
+      "natural frequency omega and the amplitude X of --roll-amplitude-deg");
+  vessel->check(CLI::ExistingFile);
+  rao->add_option("--roll-amplitude-deg", rao_args.roll_amplitude_deg,
+                  "With --vessel: roll amplitude X of the damping linearisation, deg (default 3, the Carbon Trust roll limit)")
+      ->check(CLI::PositiveNumber)
+      ->needs(vessel);
+  rao->add_option("--mass-kg", rao_args.mass_kg, "Vessel mass, kg (or --vessel)")->check(CLI::PositiveNumber);
+  rao->add_option("--cog-m", rao_args.cog_m, "Centre of gravity x,y,z in the body frame, m (or --vessel)")->delimiter(',')->expected(3);
+  rao->add_option("--gyration-m", rao_args.gyration_m, "Radii of gyration rxx,ryy,rzz about G, m (or --vessel)")->delimiter(',')->expected(3);
   rao->add_option("--free-dofs", rao_args.free_dofs, "Free DOFs, 1..6 (e.g. 1,3,4,5)")->required()->delimiter(',');
   rao->add_option("--lock-at", rao_args.lock_at,
                   "Point whose DOFs --free-dofs frees and the others lock: cog (G, as the engine; default) or origin "

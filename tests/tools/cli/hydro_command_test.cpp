@@ -4,6 +4,8 @@
 // bad headings and DOFs exit 2 with a message naming the option.
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -66,6 +68,29 @@ Outcome run_rao(const std::string& args, const fs::path& dir) {
   o.out = read_text(dir / "stdout.txt");
   o.err = read_text(dir / "stderr.txt");
   return o;
+}
+
+// Runs `ctvsim hydro rao DATABASE ARGS` in DIR (the vessel given by ARGS).
+Outcome run_rao_with(const std::string& args, const fs::path& dir) {
+  REQUIRE_MESSAGE(fs::exists(ctvsim_binary()), "ctvsim is not built: " << ctvsim_binary());
+  const fs::path database = fs::path(CTVSIM_SOURCE_DIR) / "campaigns" / "hydro" / "ctv25_alone";
+  const std::string command = "cd '" + dir.string() + "' && '" + ctvsim_binary().string() + "' hydro rao '" +
+                              database.string() + "' " + args + " > stdout.txt 2> stderr.txt";
+  const int status = std::system(command.c_str());
+  Outcome o;
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  o.out = read_text(dir / "stdout.txt");
+  o.err = read_text(dir / "stderr.txt");
+  return o;
+}
+
+// "--vessel <the shipped paper CTV's file> --free-dofs 1,3,4,5 " followed by ARGS.
+std::string with_paper_vessel(const std::string& args) {
+  std::string out("--vessel '");
+  out.append((fs::path(CTVSIM_SOURCE_DIR) / "campaigns" / "vessels" / "ctv25.json").string());
+  out.append("' --free-dofs 1,3,4,5 ");
+  out.append(args);
+  return out;
 }
 
 // The image height of PNG: bytes 20-23 (IHDR), big-endian.
@@ -164,5 +189,65 @@ TEST_CASE("ctvsim hydro rao locks at G by default and says where: the roll root 
   CHECK(o["lock_point_m"] == nlohmann::json::array({0.0, 0.0, 0.0}));
   CHECK(g["natural_frequency"]["roll"]["omega_rad_s"].get<double>() == doctest::Approx(2.01).epsilon(0.01));
   CHECK(o["natural_frequency"]["roll"]["omega_rad_s"].get<double>() == doctest::Approx(2.15).epsilon(0.01));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("ctvsim hydro rao --vessel reads the mass, restoring and linearised roll damping from the vessel file") {
+  const fs::path dir = make_temp_dir();
+  // The flags of run_rao are the paper CTV's file values; the file adds its quadratic roll damping 1.5e6.
+  const Outcome flags = run_rao("--heading 90 --format json", dir);
+  const Outcome file = run_rao_with(with_paper_vessel("--heading 90 --format json"), dir);
+  const Outcome wide = run_rao_with(with_paper_vessel("--heading 90 --format json --roll-amplitude-deg 6"), dir);
+  REQUIRE(flags.exit_code == 0);
+  REQUIRE_MESSAGE(file.exit_code == 0, file.err);
+  REQUIRE(wide.exit_code == 0);
+  const nlohmann::json f = nlohmann::json::parse(flags.out), v = nlohmann::json::parse(file.out),
+                       w = nlohmann::json::parse(wide.out);
+  CHECK(v["lock_point_m"] == f["lock_point_m"]);
+  for (const char* dof : {"surge", "heave", "roll", "pitch"}) {
+    CAPTURE(std::string(dof));
+    const nlohmann::json& from_file = v["natural_frequency"][dof];
+    const nlohmann::json& from_flags = f["natural_frequency"][dof];
+    REQUIRE(from_file.is_null() == from_flags.is_null());
+    if (!from_flags.is_null()) {
+      CHECK(from_file["omega_rad_s"].get<double>() == doctest::Approx(from_flags["omega_rad_s"].get<double>()).epsilon(1e-12));
+    }
+  }
+  CHECK_FALSE(v["natural_frequency"]["roll"].is_null());
+  // b_eq = 8 / (3 pi) omega_n X b2 at the roll natural frequency and X = 3 deg.
+  const nlohmann::json& roll = v["vessel"]["roll_damping"];
+  const double omega = v["natural_frequency"]["roll"]["omega_rad_s"].get<double>();
+  const double expected = 8.0 / (3.0 * M_PI) * omega * (3.0 * M_PI / 180.0) * 1.5e6;
+  CHECK(roll["quadratic_N_m_s2_rad2"] == 1.5e6);
+  CHECK(roll["linearised_at_omega_rad_s"].get<double>() == doctest::Approx(omega).epsilon(1e-12));
+  CHECK(roll["linearised_at_amplitude_deg"] == 3.0);
+  CHECK(roll["equivalent_linear_N_m_s_rad"].get<double>() == doctest::Approx(expected).epsilon(1e-12));
+  CHECK(w["vessel"]["roll_damping"]["equivalent_linear_N_m_s_rad"].get<double>() == doctest::Approx(2.0 * expected).epsilon(1e-12));
+  // The damping lowers the roll peak, more so at the larger amplitude; away from resonance it changes little.
+  const auto peak = [](const nlohmann::json& j) {
+    double top = 0.0;
+    for (const auto& a : j["rao"]["roll"]["amplitude_rad_per_m"]) top = std::max(top, a.get<double>());
+    return top;
+  };
+  CHECK(peak(v) < 0.9 * peak(f));
+  CHECK(peak(w) < peak(v));
+  const auto& first_f = f["rao"]["roll"]["amplitude_rad_per_m"][0];
+  const auto& first_v = v["rao"]["roll"]["amplitude_rad_per_m"][0];
+  CHECK(first_v.get<double>() == doctest::Approx(first_f.get<double>()).epsilon(0.05));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("ctvsim hydro rao: --vessel with the mass or restoring flags, or neither, exits 2 naming them") {
+  const fs::path dir = make_temp_dir();
+  const Outcome both = run_rao_with(with_paper_vessel("--mass-kg 100000 --k44 1e7 --format csv"), dir);
+  CHECK(both.exit_code == 2);
+  CHECK(both.out.empty());
+  CHECK(both.err.find("--vessel and --mass-kg, --k44 both give") != std::string::npos);
+  const Outcome neither = run_rao_with("--free-dofs 1,3,4,5 --format csv", dir);
+  CHECK(neither.exit_code == 2);
+  CHECK(neither.err.find("give --vessel FILE, or --mass-kg") != std::string::npos);
+  const Outcome amplitude_alone = run_rao("--format csv --roll-amplitude-deg 5", dir);
+  CHECK(amplitude_alone.exit_code != 0);
+  CHECK(amplitude_alone.err.find("--vessel") != std::string::npos);
   fs::remove_all(dir);
 }
