@@ -9,13 +9,14 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "tools/report/criteria_catalogue.hpp"
+
 namespace ctvsim::report {
 
 namespace {
 
 using Json = nlohmann::json;
 
-constexpr double kNewtonsPerKilonewton = 1000.0;
 constexpr const char* kNotRecorded = "(not recorded)";
 
 // The member at PATH ("/operation/thrust_fraction") of DOCUMENT, or nullptr when absent.
@@ -106,7 +107,7 @@ std::vector<std::pair<std::string, std::string>> input_rows(const CampaignInputs
   const std::string thrust =
       std::isfinite(in.thrust_fraction)
           ? fmt::format("{:g} of the bollard pull, {}", in.thrust_fraction,
-                        number_text(in.bollard_pull_N / kNewtonsPerKilonewton, " kN"))
+                        number_text(in.bollard_pull_N * display_factor(DisplayUnit::kilonewtons), " kN"))
           : std::string(kNotRecorded);
   return {
       {"Vessel", named_file(in.vessel, in.vessel_file)},

@@ -1,6 +1,7 @@
 // The campaign's statistical plots.
 #include "tools/report/campaign_plots.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
@@ -14,6 +15,9 @@ namespace ctvsim::report {
 
 namespace {
 
+// The P-plot's panels, the paper's order (friction, lateral, roll) then the Carbon Trust form.
+constexpr const char* kPanelOrder[] = {"friction", "lateral", "roll_rms_deg", "friction_carbon_trust"};
+
 // The case ids of each sea state, in heading order.
 std::map<int, std::vector<std::size_t>> cases_by_sea_state(const std::vector<ReportCase>& cases) {
   std::map<int, std::vector<std::size_t>> groups;
@@ -25,6 +29,42 @@ std::map<int, std::vector<std::size_t>> cases_by_sea_state(const std::vector<Rep
 
 }  // namespace
 
+std::vector<PolarPanel> p_plot_panels(const ReportSummary& summary, int sea_state_index) {
+  std::vector<PolarPanel> panels;
+  const auto criteria = criteria_quantities();
+  for (const char* key : kPanelOrder) {
+    const auto k = static_cast<std::size_t>(
+        std::find_if(criteria.begin(), criteria.end(), [&](const Quantity& q) { return std::string(key) == q.key; }) -
+        criteria.begin());
+    PolarPanel panel;
+    panel.title = quantity_label(criteria[k]);
+    panel.display_factor = display_factor(criteria[k].unit);
+    panel.unit = display_unit_text(criteria[k].unit);
+    for (const CaseSummary& c : summary.cases) {
+      if (c.case_info.sea_state_index != sea_state_index) {
+        continue;
+      }
+      const QuantitySummary& q = c.criteria[k];
+      panel.heading_deg.push_back(c.case_info.heading_deg);
+      panel.stats.push_back(q.stats);
+      panel.limit = q.limit;
+    }
+    panels.push_back(panel);
+  }
+  return panels;
+}
+
+std::string p_plot_title(const ReportSummary& summary, int sea_state_index) {
+  for (const CaseSummary& c : summary.cases) {
+    if (c.case_info.sea_state_index == sea_state_index) {
+      return fmt::format("{}: {}, {}; {} runs per heading", sea_state_name(sea_state_index),
+                         sea_state_label(c.case_info.sea_state), spectrum_label(c.case_info.sea_state),
+                         summary.inputs.runs_per_case > 0 ? summary.inputs.runs_per_case : c.runs);
+    }
+  }
+  return sea_state_name(sea_state_index);
+}
+
 std::vector<PlotFile> write_p_plots(const ReportSummary& summary, const std::filesystem::path& dir) {
   std::vector<ReportCase> cases;
   for (const CaseSummary& c : summary.cases) {
@@ -32,28 +72,14 @@ std::vector<PlotFile> write_p_plots(const ReportSummary& summary, const std::fil
   }
   std::vector<PlotFile> files;
   for (const auto& [sea_state_index, members] : cases_by_sea_state(cases)) {
-    std::vector<PolarPanel> panels;
-    const auto criteria = criteria_quantities();
-    for (std::size_t k = 0; k < criteria.size(); ++k) {
-      PolarPanel panel;
-      panel.title = quantity_label(criteria[k]);
-      panel.display_factor = display_factor(criteria[k].unit);
-      panel.unit = display_unit_text(criteria[k].unit);
-      for (std::size_t i : members) {
-        const QuantitySummary& q = summary.cases[i].criteria[k];
-        panel.heading_deg.push_back(summary.cases[i].case_info.heading_deg);
-        panel.stats.push_back(q.stats);
-        panel.limit = q.limit;
-      }
-      panels.push_back(panel);
-    }
     const CaseSummary& first = summary.cases[members.front()];
     const std::string label = fmt::format("{}: {}", sea_state_name(sea_state_index), sea_state_label(first.case_info.sea_state));
     PlotFile file{fmt::format("p_plot_sea_state_{}", sea_state_index), fmt::format("P-plots, {}", label),
                   "Per heading (0 deg = head seas, at the top; 90 deg = waves from starboard): orange from the first "
-                  "decile to the mean, blue from the mean to the last decile, black bars mean +- one standard "
-                  "deviation, red segments min to max, dashed circle the limit."};
-    write_p_plot(fmt::format("{}: {} runs per heading", label, first.runs), panels, dir / file.stem);
+                  "decile to the mean, blue from the mean to the last decile, black line and dots the mean, black bars "
+                  "mean +- one standard deviation, red segments min to max, dashed circle the limit; a grid spoke at "
+                  "each heading of the campaign."};
+    write_p_plot(p_plot_title(summary, sea_state_index), p_plot_panels(summary, sea_state_index), dir / file.stem);
     files.push_back(file);
   }
   return files;

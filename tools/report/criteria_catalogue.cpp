@@ -40,11 +40,11 @@ const std::array<Quantity, 13> kFigures{{
      [](const RunCriteria& c) { return c.stick_fraction; }, kFraction},
     {"contact_losses", "Contact losses", "losses", DisplayUnit::count,
      [](const RunCriteria& c) { return double(c.contact_losses); }, kNonNegative},
-    {"mean_normal_N", "Mean normal force", "normal", DisplayUnit::newtons,
+    {"mean_normal_N", "Mean normal force", "normal", DisplayUnit::kilonewtons,
      [](const RunCriteria& c) { return c.mean_normal_N; }, kNonNegative},
     {"heave_rms_m", "Heave RMS", "heave", DisplayUnit::metres, [](const RunCriteria& c) { return c.heave_rms_m; }, kNonNegative},
     {"pitch_rms_deg", "Pitch RMS", "pitch", DisplayUnit::degrees, [](const RunCriteria& c) { return c.pitch_rms_deg; }, kNonNegative},
-    {"sway_reaction_rms_N", "Sway lock reaction RMS", "sway", DisplayUnit::newtons,
+    {"sway_reaction_rms_N", "Sway lock reaction RMS", "sway", DisplayUnit::kilonewtons,
      [](const RunCriteria& c) { return c.sway_reaction_rms_N; }, kNonNegative},
     {"coulomb_slide_breach", "Coulomb breach while sliding", "slide-breach", DisplayUnit::percent,
      [](const RunCriteria& c) { return c.coulomb_slide_breach; }, kNonNegative},
@@ -75,14 +75,22 @@ double criterion_limit(const engine::CriteriaSpec& limits, const std::string& ke
                               "'; criteria are friction, friction_carbon_trust, roll_rms_deg, lateral");
 }
 
-double display_factor(DisplayUnit unit) { return unit == DisplayUnit::percent ? 100.0 : 1.0; }
+double display_factor(DisplayUnit unit) {
+  constexpr double kPercentPerFraction = 100.0;
+  constexpr double kKilonewtonsPerNewton = 1e-3;
+  switch (unit) {
+    case DisplayUnit::percent: return kPercentPerFraction;
+    case DisplayUnit::kilonewtons: return kKilonewtonsPerNewton;
+    default: return 1.0;
+  }
+}
 
 const char* display_unit_text(DisplayUnit unit) {
   switch (unit) {
     case DisplayUnit::percent: return "%";
     case DisplayUnit::degrees: return "deg";
     case DisplayUnit::metres: return "m";
-    case DisplayUnit::newtons: return "N";
+    case DisplayUnit::kilonewtons: return "kN";
     case DisplayUnit::count: return "";
   }
   return "";

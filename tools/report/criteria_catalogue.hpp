@@ -15,7 +15,7 @@ enum class DisplayUnit {
   percent,      // stored as a fraction, shown x 100 with "%"
   degrees,      // shown as stored, "deg"
   metres,       // "m"
-  newtons,      // "N"
+  kilonewtons,  // stored in N, shown / 1000 with "kN"
   count         // a plain number
 };
 
@@ -40,10 +40,10 @@ std::span<const Quantity> figure_quantities();
 // "roll_rms_deg", "lateral"); throws std::invalid_argument for any other key.
 double criterion_limit(const engine::CriteriaSpec& limits, const std::string& key);
 
-// Factor from stored value to displayed value (100 for percent, else 1).
+// Factor from stored value to displayed value (100 for percent, 1/1000 for kilonewtons, else 1).
 double display_factor(DisplayUnit unit);
 
-// Unit text shown beside a displayed value ("%", "deg", "m", ...; empty for plain numbers).
+// Unit text shown beside a displayed value ("%", "deg", "m", "kN"; empty for plain numbers).
 const char* display_unit_text(DisplayUnit unit);
 
 }  // namespace ctvsim::report

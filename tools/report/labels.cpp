@@ -16,6 +16,15 @@ std::string sea_state_label(const engine::SeaStateSpec& sea_state) {
   return fmt::format("Hs {:g} m, Tp {:g} s", sea_state.hs_m, sea_state.tp_s);
 }
 
+std::string spectrum_label(const engine::SeaStateSpec& sea_state) {
+  if (sea_state.regular) {
+    return "regular";
+  }
+  return std::isfinite(sea_state.spreading_s)
+             ? fmt::format("gamma {:g}, spreading s = {:g}", sea_state.gamma, sea_state.spreading_s)
+             : fmt::format("gamma {:g}, long-crested", sea_state.gamma);
+}
+
 std::string display_number(double value, DisplayUnit unit) {
   if (!std::isfinite(value)) {
     return "-";

@@ -15,6 +15,9 @@ std::string sea_state_name(int sea_state_index);
 // "Hs 1.75 m, Tp 11.3 s" (irregular) or "H 1.5 m, T 8 s, regular".
 std::string sea_state_label(const engine::SeaStateSpec& sea_state);
 
+// The spectrum's shape: "gamma 3.3, spreading s = 10", "gamma 3.3, long-crested" or "regular".
+std::string spectrum_label(const engine::SeaStateSpec& sea_state);
+
 // VALUE (stored units) in display units without the unit text: percent with 2 decimals,
 // degrees with 3, other quantities with 4 significant digits; "-" when not finite.
 std::string display_number(double value, DisplayUnit unit);

@@ -49,29 +49,25 @@ std::vector<Spoke> spokes_of(const PolarPanel& panel) {
   return spokes;
 }
 
-// Fills the band between radii inner(i) and outer(i) along the sorted spokes, interpolating the
-// radius linearly in heading between neighbours (closing over 360 deg when WRAP).
+// The radii VALUE(spoke) along the spokes, as radial_polyline samples.
+template <class Value>
+std::vector<std::pair<double, double>> spoke_polyline(const std::vector<Spoke>& spokes, bool wrap, Value value) {
+  std::vector<double> headings, radii;
+  for (const Spoke& s : spokes) {
+    headings.push_back(s.heading_deg);
+    radii.push_back(value(s));
+  }
+  return radial_polyline(headings, radii, wrap);
+}
+
+// Fills the band between radii inner(i) and outer(i) along the sorted spokes (radial_polyline).
 template <class Inner, class Outer>
 void fill_band(cairo_t* cr, const Polar& polar, const std::vector<Spoke>& spokes, bool wrap, Inner inner, Outer outer) {
   if (spokes.size() < 2) {
     return;
   }
-  std::vector<std::pair<double, double>> path_out, path_in;  // (heading, radius)
-  const std::size_t segments = wrap ? spokes.size() : spokes.size() - 1;
-  for (std::size_t k = 0; k < segments; ++k) {
-    const Spoke& a = spokes[k];
-    const Spoke& b = spokes[(k + 1) % spokes.size()];
-    const double span = wrap && k + 1 == spokes.size() ? b.heading_deg + 360.0 - a.heading_deg : b.heading_deg - a.heading_deg;
-    for (int j = 0; j < 12; ++j) {
-      const double u = j / 12.0;
-      path_out.emplace_back(a.heading_deg + u * span, outer(a) + u * (outer(b) - outer(a)));
-      path_in.emplace_back(a.heading_deg + u * span, inner(a) + u * (inner(b) - inner(a)));
-    }
-  }
-  if (!wrap) {
-    path_out.emplace_back(spokes.back().heading_deg, outer(spokes.back()));
-    path_in.emplace_back(spokes.back().heading_deg, inner(spokes.back()));
-  }
+  const auto path_out = spoke_polyline(spokes, wrap, outer);
+  const auto path_in = spoke_polyline(spokes, wrap, inner);
   cairo_new_path(cr);
   for (const auto& [h, r] : path_out) {
     cairo_line_to(cr, polar.x(h, std::max(r, 0.0)), polar.y(h, std::max(r, 0.0)));
@@ -96,21 +92,11 @@ void draw_panel(cairo_t* cr, const PolarPanel& panel, bool half_disc, double lef
   set_colour(cr, colours::kText);
   draw_text(cr, panel.title, left + 0.5 * width, top + 4.0, 14.0, 0.5, 0.0, 0.0, true);
 
-  // Radial range: the data, and the limit when it is within twice the data's reach.
-  double data_max = 0.0;
-  for (const Spoke& s : spokes) {
-    data_max = std::max({data_max, s.max, s.p90, s.mean + s.std});
-  }
   const bool has_limit = panel.limit.has_value();
   const double limit = has_limit ? panel.limit.value_or(0.0) * panel.display_factor : 0.0;
-  const bool limit_shown = has_limit && (data_max <= 0.0 || limit <= 2.0 * data_max);
-  double r_max = std::max(data_max, limit_shown ? limit : 0.0);
-  if (!(r_max > 0.0)) {
-    r_max = 1.0;
-  }
+  const double r_max = p_plot_radial_max(panel);
   const std::vector<double> ticks = nice_ticks(0.0, r_max, 4);
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : r_max;
-  r_max = std::ceil(r_max / step - 1e-9) * step;
 
   const double body_top = top + 30.0;
   const double body_height = height - 30.0;
@@ -128,16 +114,22 @@ void draw_panel(cairo_t* cr, const PolarPanel& panel, bool half_disc, double lef
     }
   };
 
-  // Grid: circles at the ticks, spokes every 30 deg with their labels.
+  // Grid: circles at the ticks (labelled off the data spokes), a spoke at each heading with its label.
+  const double label_deg = tick_label_heading(panel.heading_deg, half_disc);
+  const double label_sin = std::sin(label_deg * kDegree);
   cairo_set_line_width(cr, 1.0);
   for (double r = step; r <= r_max + 1e-9 * step; r += step) {
     set_colour(cr, colours::kGrid);
     arc(r);
     cairo_stroke(cr);
     set_colour(cr, colours::kText);
-    draw_text(cr, tick_label(r, step), polar.x(0.0, r) - 4.0, polar.y(0.0, r), kFont_px - 1.0, 1.0, 0.5);
+    draw_text(cr, tick_label(r, step), polar.x(label_deg, r), polar.y(label_deg, r), kFont_px - 1.0,
+              label_sin >= 0.0 ? 0.0 : 1.0, 0.5);
   }
-  for (double h = from_deg; h <= to_deg - (half_disc ? 0.0 : 30.0) + 1e-9; h += 30.0) {
+  std::vector<double> grid = panel.heading_deg;
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+  for (double h : grid) {
     set_colour(cr, colours::kGrid);
     cairo_move_to(cr, polar.cx, polar.cy);
     cairo_line_to(cr, polar.x(h, r_max), polar.y(h, r_max));
@@ -157,12 +149,12 @@ void draw_panel(cairo_t* cr, const PolarPanel& panel, bool half_disc, double lef
   set_colour(cr, colours::kBlue, 0.45);
   fill_band(cr, polar, spokes, wrap, [](const Spoke& s) { return s.mean; }, [](const Spoke& s) { return s.p90; });
 
-  // The mean along the headings.
+  // The mean along the headings, on the bands' interpolation.
   set_colour(cr, colours::kBlack);
   cairo_set_line_width(cr, 1.2);
   cairo_new_path(cr);
-  for (const Spoke& s : spokes) {
-    cairo_line_to(cr, polar.x(s.heading_deg, s.mean), polar.y(s.heading_deg, s.mean));
+  for (const auto& [h, r] : spoke_polyline(spokes, wrap, [](const Spoke& s) { return s.mean; })) {
+    cairo_line_to(cr, polar.x(h, std::max(r, 0.0)), polar.y(h, std::max(r, 0.0)));
   }
   if (wrap) {
     cairo_close_path(cr);
@@ -198,15 +190,13 @@ void draw_panel(cairo_t* cr, const PolarPanel& panel, bool half_disc, double lef
   // The limit.
   if (has_limit) {
     set_colour(cr, colours::kBlack);
-    if (limit_shown) {
-      const double dash[] = {7.0, 5.0};
-      cairo_set_dash(cr, dash, 2, 0.0);
-      cairo_set_line_width(cr, 1.5);
-      arc(limit);
-      cairo_stroke(cr);
-      cairo_set_dash(cr, nullptr, 0, 0.0);
-    }
-    const std::string note = fmt::format("limit {:g} {}{}", limit, panel.unit, limit_shown ? "" : " (off scale)");
+    const double dash[] = {7.0, 5.0};
+    cairo_set_dash(cr, dash, 2, 0.0);
+    cairo_set_line_width(cr, 1.5);
+    arc(limit);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+    const std::string note = fmt::format("limit {:g} {}", limit, panel.unit);
     draw_text(cr, note, left + width - 6.0, top + height - 4.0, kFont_px, 1.0, 1.0);
   }
   if (spokes.empty()) {
@@ -257,6 +247,70 @@ void draw_legend(cairo_t* cr, double width_px, double y) {
 }
 
 }  // namespace
+
+std::vector<std::pair<double, double>> radial_polyline(const std::vector<double>& heading_deg,
+                                                       const std::vector<double>& radius, bool wrap) {
+  constexpr int kSamplesPerGap = 12;
+  std::vector<std::pair<double, double>> path;
+  const std::size_t n = std::min(heading_deg.size(), radius.size());
+  if (n == 0) {
+    return path;
+  }
+  const std::size_t gaps = wrap ? n : n - 1;
+  for (std::size_t k = 0; k < gaps; ++k) {
+    const std::size_t next = (k + 1) % n;
+    const double span = wrap && next == 0 ? heading_deg[0] + 360.0 - heading_deg[k] : heading_deg[next] - heading_deg[k];
+    for (int j = 0; j < kSamplesPerGap; ++j) {
+      const double u = j / static_cast<double>(kSamplesPerGap);
+      path.emplace_back(heading_deg[k] + u * span, radius[k] + u * (radius[next] - radius[k]));
+    }
+  }
+  if (!wrap) {
+    path.emplace_back(heading_deg[n - 1], radius[n - 1]);
+  }
+  return path;
+}
+
+double p_plot_radial_max(const PolarPanel& panel) {
+  double reach = 0.0;
+  for (const Spoke& s : spokes_of(panel)) {
+    reach = std::max({reach, s.max, s.p90, s.mean + s.std});
+  }
+  if (panel.limit) {
+    reach = std::max(reach, *panel.limit * panel.display_factor);
+  }
+  if (!(reach > 0.0)) {
+    reach = 1.0;
+  }
+  const std::vector<double> ticks = nice_ticks(0.0, reach, 4);
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : reach;
+  return std::ceil(reach / step - 1e-9) * step;
+}
+
+double tick_label_heading(std::vector<double> heading_deg, bool half_disc) {
+  for (double& h : heading_deg) {
+    h = std::fmod(std::fmod(h, 360.0) + 360.0, 360.0);
+  }
+  std::sort(heading_deg.begin(), heading_deg.end());
+  heading_deg.erase(std::unique(heading_deg.begin(), heading_deg.end()), heading_deg.end());
+  if (half_disc) {
+    heading_deg.insert(heading_deg.begin(), 0.0);  // the disc's edges bound its gaps
+    heading_deg.push_back(180.0);
+  } else if (heading_deg.empty()) {
+    return 45.0;
+  } else {
+    heading_deg.push_back(heading_deg.front() + 360.0);  // the gap across 0 deg
+  }
+  double best_from = 0.0, best_gap = -1.0;
+  for (std::size_t k = 0; k + 1 < heading_deg.size(); ++k) {
+    const double gap = heading_deg[k + 1] - heading_deg[k];
+    if (gap > best_gap + 1e-9) {
+      best_gap = gap;
+      best_from = heading_deg[k];
+    }
+  }
+  return std::fmod(best_from + 0.5 * best_gap, 360.0);
+}
 
 bool p_plot_half_disc(const std::vector<PolarPanel>& panels) {
   for (const PolarPanel& p : panels) {

@@ -3,6 +3,7 @@
 
 #include <doctest/doctest.h>
 
+#include <utility>
 #include <vector>
 
 #include "tests/tools/report/test_files.hpp"
@@ -90,4 +91,45 @@ TEST_CASE("headings beyond 180 deg use full discs") {
   const auto red = png.find(colours::kRed, 0.2, png.height() - 40);
   REQUIRE(red.count > 10);
   CHECK(red.x_max < png.width() / 2);
+}
+
+TEST_CASE("the mean line and the bands share one interpolation: radius linear in heading") {
+  const auto open = radial_polyline({0.0, 90.0}, {1.0, 3.0}, false);
+  REQUIRE(open.size() == 13);  // 12 samples per gap and the last spoke
+  CHECK(open.front() == std::pair(0.0, 1.0));
+  CHECK(open[6].first == doctest::Approx(45.0));
+  CHECK(open[6].second == doctest::Approx(2.0));  // the straight chord crosses 45 deg at radius 1.06
+  CHECK(open.back() == std::pair(90.0, 3.0));
+  const auto closed = radial_polyline({0.0, 90.0, 180.0, 270.0}, {1.0, 1.0, 1.0, 3.0}, true);
+  REQUIRE(closed.size() == 48);
+  CHECK(closed[42].first == doctest::Approx(315.0));  // across 360 deg: from 270 back to 0
+  CHECK(closed[42].second == doctest::Approx(2.0));
+}
+
+TEST_CASE("the radial axis always reaches the limit, however small the data") {
+  PolarPanel friction = single_heading_panel(0.0);
+  friction.display_factor = 100.0;
+  friction.stats[0].mean = 0.001;  // 0.1 % against a 5 % limit
+  friction.stats[0].std = 0.0005;
+  friction.stats[0].p10 = 0.0005;
+  friction.stats[0].p90 = 0.002;
+  friction.stats[0].min = 0.0;
+  friction.stats[0].max = 0.003;
+  friction.limit = 0.05;
+  CHECK(p_plot_radial_max(friction) >= 5.0);
+  CHECK(p_plot_radial_max(friction) < 7.5);
+  friction.limit.reset();
+  CHECK(p_plot_radial_max(friction) < 1.0);  // without a limit the data set the scale
+  friction.limit = 0.001;                    // data beyond the limit keep their reach
+  CHECK(p_plot_radial_max(friction) >= 0.3);
+}
+
+TEST_CASE("tick labels go between the data spokes") {
+  const double half = tick_label_heading({0.0, 45.0, 90.0, 135.0, 180.0}, true);
+  CHECK(half == doctest::Approx(22.5));
+  const double uneven = tick_label_heading({0.0, 30.0, 60.0, 180.0}, true);
+  CHECK(uneven == doctest::Approx(120.0));
+  const double full = tick_label_heading({0.0, 90.0, 180.0, 210.0, 240.0, 270.0}, false);
+  CHECK(full == doctest::Approx(45.0));
+  CHECK(tick_label_heading({350.0, 10.0, 90.0, 180.0, 270.0}, false) == doctest::Approx(135.0));
 }
