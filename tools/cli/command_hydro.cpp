@@ -529,6 +529,7 @@ void run_rao(const HydroArgs& args) {
       // One row per free DOF (report::rao_figure: amplitude and phase, the natural frequency marked).
       figure.title = fmt::format("{}: RAOs, {}{}", name, headings_text(raos), depth_text(db.depth_m));
       figure.columns = 2;
+      figure.shared_legend = true;
       figure.panel_height_px = 260.0;
       for (int d = 0; d < 6; ++d) {
         if (!sys.free[static_cast<std::size_t>(d)]) continue;

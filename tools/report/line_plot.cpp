@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kTitleHeight_px = 36.0;
 constexpr double kFont_px = 12.0;
+constexpr double kBandAlpha = 0.22;  // opacity of the shaded x bands and their legend patch
 
 // Data range [low, high] along one axis.
 struct Range {
@@ -72,23 +73,31 @@ void draw_legend_symbol(cairo_t* cr, const LineSeries& s, double x, double y) {
   cairo_set_dash(cr, nullptr, 0, 0.0);
 }
 
-// Rows of the shared legend of FIGURE laid out over WIDTH px: each row a list of series.
-std::vector<std::vector<const LineSeries*>> shared_legend_rows(cairo_t* cr, const LineFigure& figure, double width) {
-  std::vector<std::vector<const LineSeries*>> rows;
-  if (!figure.shared_legend || figure.panels.empty()) {
+// The symbol of ENTRY at (x, y): its series' line, or a band patch.
+void draw_legend_entry_symbol(cairo_t* cr, const LegendEntry& entry, double x, double y) {
+  if (entry.series != nullptr) {
+    draw_legend_symbol(cr, *entry.series, x, y);
+    return;
+  }
+  set_colour(cr, entry.band_colour, kBandAlpha);
+  cairo_rectangle(cr, x, y - 6.0, 22.0, 12.0);
+  cairo_fill(cr);
+}
+
+// Rows of the shared legend of FIGURE laid out over WIDTH px.
+std::vector<std::vector<LegendEntry>> shared_legend_rows(cairo_t* cr, const LineFigure& figure, double width) {
+  std::vector<std::vector<LegendEntry>> rows;
+  if (!figure.shared_legend) {
     return rows;
   }
   double used = width;
-  for (const LineSeries& s : figure.panels.front().series) {
-    if (s.label.empty()) {
-      continue;
-    }
-    const double item = 30.0 + text_width(cr, s.label, kFont_px) + 20.0;
+  for (const LegendEntry& entry : shared_legend_entries(figure)) {
+    const double item = 30.0 + text_width(cr, entry.label, kFont_px) + 20.0;
     if (used + item > width - 40.0) {
       rows.emplace_back();
       used = 0.0;
     }
-    rows.back().push_back(&s);
+    rows.back().push_back(entry);
     used += item;
   }
   return rows;
@@ -124,7 +133,7 @@ void draw_panel(cairo_t* cr, const LinePanel& p, bool shared, double left, doubl
   cairo_save(cr);
   cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
   cairo_clip(cr);
-  set_colour(cr, p.band_colour, 0.22);
+  set_colour(cr, p.band_colour, kBandAlpha);
   for (const XBand& b : p.x_bands) {
     cairo_rectangle(cr, px(b.from), y0, px(b.to) - px(b.from), y1 - y0);
   }
@@ -253,6 +262,24 @@ double shared_legend_height(const LineFigure& figure) {
 
 }  // namespace
 
+std::vector<LegendEntry> shared_legend_entries(const LineFigure& figure) {
+  std::vector<LegendEntry> entries;
+  const auto listed = [&entries](const std::string& label) {
+    return std::any_of(entries.begin(), entries.end(), [&](const LegendEntry& e) { return e.label == label; });
+  };
+  for (const LinePanel& panel : figure.panels) {
+    if (!panel.x_bands.empty() && !panel.band_label.empty() && !listed(panel.band_label)) {
+      entries.push_back({panel.band_label, nullptr, panel.band_colour});
+    }
+    for (const LineSeries& s : panel.series) {
+      if (!s.label.empty() && !listed(s.label)) {
+        entries.push_back({s.label, &s, {}});
+      }
+    }
+  }
+  return entries;
+}
+
 double line_figure_height(const LineFigure& figure) {
   const int columns = std::max(figure.columns, 1);
   const auto rows = (static_cast<int>(figure.panels.size()) + columns - 1) / columns;
@@ -277,15 +304,15 @@ void draw_line_figure(cairo_t* cr, const LineFigure& figure, double width_px) {
   double y = top + static_cast<double>(panel_rows) * figure.panel_height_px + 10.0;
   for (const auto& row : shared_legend_rows(cr, figure, width_px)) {
     double row_width = 0.0;
-    for (const LineSeries* s : row) {
-      row_width += 30.0 + text_width(cr, s->label, kFont_px) + 20.0;
+    for (const LegendEntry& entry : row) {
+      row_width += 30.0 + text_width(cr, entry.label, kFont_px) + 20.0;
     }
     double x = 0.5 * (width_px - row_width);
-    for (const LineSeries* s : row) {
-      draw_legend_symbol(cr, *s, x, y);
+    for (const LegendEntry& entry : row) {
+      draw_legend_entry_symbol(cr, entry, x, y);
       set_colour(cr, colours::kText);
-      draw_text(cr, s->label, x + 30.0, y, kFont_px, 0.0, 0.5);
-      x += 30.0 + text_width(cr, s->label, kFont_px) + 20.0;
+      draw_text(cr, entry.label, x + 30.0, y, kFont_px, 0.0, 0.5);
+      x += 30.0 + text_width(cr, entry.label, kFont_px) + 20.0;
     }
     y += 20.0;
   }

@@ -54,6 +54,7 @@ struct LinePanel {
   std::vector<YMarker> y_markers;
   std::vector<XBand> x_bands;
   Rgb band_colour = colours::kRed;
+  std::string band_label;                  // the shared legend's text for the bands; empty = not listed
   std::optional<double> x_min, x_max, y_min, y_max;
   std::optional<double> y_tick_step;       // fixed spacing of the y ticks (e.g. 90 deg for phases)
 };
@@ -63,11 +64,22 @@ struct LineFigure {
   std::string title;
   std::vector<LinePanel> panels;
   int columns = 1;
-  bool shared_legend = false;              // one legend below the panels (the first panel's labels)
-                                           // instead of one at the right of each panel
+  bool shared_legend = false;              // one legend below the panels (every panel's labelled series
+                                           // and bands, each label once) instead of one per panel
   double width_px = 1000.0;
   double panel_height_px = 300.0;
 };
+
+// One entry of a shared legend: a series' line, or a panel's bands as a shaded patch.
+struct LegendEntry {
+  std::string label;
+  const LineSeries* series = nullptr;      // nullptr: a band patch in BAND_COLOUR
+  Rgb band_colour = colours::kRed;
+};
+
+// The shared legend of FIGURE: per panel in order, its bands (when it has some and a band_label),
+// then its labelled series; a label already listed is not repeated.
+std::vector<LegendEntry> shared_legend_entries(const LineFigure& figure);
 
 // Height in px of FIGURE (its title plus its rows of panels).
 double line_figure_height(const LineFigure& figure);

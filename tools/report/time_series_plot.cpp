@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "tools/report/criteria_catalogue.hpp"
 #include "tools/report/line_plot.hpp"
 
 namespace ctvsim::report {
@@ -27,13 +28,13 @@ void require_plottable(const engine::TimeSeries& s) {
 
 }  // namespace
 
-PlotFile write_time_series_plot(const engine::TimeSeries& series, const std::string& run_label,
-                                const std::filesystem::path& dir, const std::string& stem) {
+LineFigure time_series_figure(const engine::TimeSeries& series, const std::string& run_label) {
   require_plottable(series);
   LinePanel motion;
   motion.title = "Fender contact height and wave elevation at the fender";
-  motion.x_label = "t [s]";
-  motion.y_label = "[m]";
+  motion.x_label = "time t [s]";
+  motion.y_label = "z_c, eta_f [m]";
+  motion.band_label = "fender not stuck (sliding or off the landing)";
   motion.series.push_back({"fender contact height z_c", series.t_s, series.z_contact_W_m, colours::kBlue, 1.3});
   motion.series.push_back({"wave elevation eta_f", series.t_s, series.eta_f_m, colours::kOrange, 1.0});
   // Shade every maximal interval in which the fender is not stuck (sliding or off the landing).
@@ -49,11 +50,12 @@ PlotFile write_time_series_plot(const engine::TimeSeries& series, const std::str
   }
   LinePanel normal;
   normal.title = "Fender normal force";
-  normal.x_label = "t [s]";
-  normal.y_label = "[kN]";
-  LineSeries force{"", series.t_s, {}, colours::kGreen, 1.0};
+  normal.x_label = "time t [s]";
+  normal.y_label = "normal force N [kN]";
+  normal.band_label = motion.band_label;
+  LineSeries force{"fender normal force N", series.t_s, {}, colours::kGreen, 1.0};
   for (double f : series.normal_N) {
-    force.y.push_back(f / 1000.0);
+    force.y.push_back(f * display_factor(DisplayUnit::kilonewtons));
   }
   normal.series.push_back(force);
   normal.x_bands = motion.x_bands;
@@ -66,11 +68,16 @@ PlotFile write_time_series_plot(const engine::TimeSeries& series, const std::str
   figure.panels = {motion, normal};
   figure.shared_legend = true;
   figure.panel_height_px = 320.0;
-  write_line_figure(figure, dir / stem);
+  return figure;
+}
+
+PlotFile write_time_series_plot(const engine::TimeSeries& series, const std::string& run_label,
+                                const std::filesystem::path& dir, const std::string& stem) {
+  write_line_figure(time_series_figure(series, run_label), dir / stem);
   return PlotFile{stem, fmt::format("Time series, {}", run_label),
                   "Vertical position of the fender's contact point on the landing (blue) and the incident wave "
-                  "elevation at the fender (orange), as the paper's Figure 7; shaded: the fender is not stuck "
-                  "(sliding or off the landing)."};
+                  "elevation at the fender (orange), as the paper's Figure 7, and the fender's normal force (green, "
+                  "kN); shaded: the fender is not stuck (sliding or off the landing)."};
 }
 
 }  // namespace ctvsim::report

@@ -38,3 +38,20 @@ TEST_CASE("a series with channels of different lengths is refused") {
                        std::invalid_argument);
   CHECK_THROWS_AS(write_time_series_plot(engine::TimeSeries{}, "x", dir.path(), "x"), std::invalid_argument);
 }
+
+TEST_CASE("the time-series axes name their quantities and one legend lists every curve and the shading") {
+  const LineFigure figure = time_series_figure(testing::sample_series(), "seed 3");
+  REQUIRE(figure.panels.size() == 2);
+  CHECK(figure.panels[0].x_label == "time t [s]");
+  CHECK(figure.panels[0].y_label == "z_c, eta_f [m]");
+  CHECK(figure.panels[1].y_label == "normal force N [kN]");
+  CHECK(figure.panels[1].series[0].y.front() == doctest::Approx(140.0));  // 1.4e5 N in kN
+  REQUIRE(figure.shared_legend);
+  const std::vector<LegendEntry> legend = shared_legend_entries(figure);
+  REQUIRE(legend.size() == 4);
+  CHECK(legend[0].label == "fender not stuck (sliding or off the landing)");
+  CHECK(legend[0].series == nullptr);  // the shading, as a patch
+  CHECK(legend[1].label == "fender contact height z_c");
+  CHECK(legend[2].label == "wave elevation eta_f");
+  CHECK(legend[3].label == "fender normal force N");
+}
