@@ -55,14 +55,22 @@ std::vector<PolarPanel> p_plot_panels(const ReportSummary& summary, int sea_stat
 }
 
 std::string p_plot_title(const ReportSummary& summary, int sea_state_index) {
+  const CaseSummary* first = nullptr;
+  int fewest = 0, most = 0;
   for (const CaseSummary& c : summary.cases) {
-    if (c.case_info.sea_state_index == sea_state_index) {
-      return fmt::format("{}: {}, {}; {} runs per heading", sea_state_name(sea_state_index),
-                         sea_state_label(c.case_info.sea_state), spectrum_label(c.case_info.sea_state),
-                         summary.inputs.runs_per_case > 0 ? summary.inputs.runs_per_case : c.runs);
+    if (c.case_info.sea_state_index != sea_state_index) {
+      continue;
     }
+    fewest = first == nullptr ? c.runs : std::min(fewest, c.runs);
+    most = first == nullptr ? c.runs : std::max(most, c.runs);
+    first = first == nullptr ? &c : first;
   }
-  return sea_state_name(sea_state_index);
+  if (first == nullptr) {
+    return sea_state_name(sea_state_index);
+  }
+  const std::string runs = fewest == most ? fmt::format("{}", most) : fmt::format("{} to {}", fewest, most);
+  return fmt::format("{}: {}, {}; {} runs per heading", sea_state_name(sea_state_index),
+                     sea_state_label(first->case_info.sea_state), spectrum_label(first->case_info.sea_state), runs);
 }
 
 std::vector<PlotFile> write_p_plots(const ReportSummary& summary, const std::filesystem::path& dir) {

@@ -16,7 +16,8 @@ namespace ctvsim::report {
 // the Carbon Trust form; each with every heading of the sea state (those not run have no data).
 std::vector<PolarPanel> p_plot_panels(const ReportSummary& summary, int sea_state_index);
 
-// The P-plot's title: "Sea state 0: Hs 1.75 m, Tp 11.3 s, gamma 3.3, spreading s = 10; 100 runs per heading".
+// The P-plot's title: "Sea state 0: Hs 1.75 m, Tp 11.3 s, gamma 3.3, spreading s = 10; 100 runs per
+// heading" (the runs stored; "0 to 100" when the headings differ).
 std::string p_plot_title(const ReportSummary& summary, int sea_state_index);
 
 // Writes one P-plot per sea state (a polar panel per criterion over the headings) into DIR.

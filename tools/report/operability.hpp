@@ -40,7 +40,7 @@ OperabilityTable operability_table(const ReportSummary& summary);
 
 // The table in Markdown: one row per period group, one column per heading, each cell the limiting
 // height and the criterion that limits it ("1.25 m, lateral"; "< 1 m, lateral" when the smallest
-// fails; "-" for a heading the group lacks).
+// fails; "-" for a heading the group lacks or has not run).
 std::string operability_markdown(const OperabilityTable& table);
 
 // Writes DIR/operability.png and .svg: the limiting height against heading, one line per period group.

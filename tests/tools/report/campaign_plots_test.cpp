@@ -58,4 +58,5 @@ TEST_CASE("P-plot panels in the paper's order, every heading a spoke, gamma and 
   }
   CHECK(p_plot_title(spread, 1) == "Sea state 1: Hs 1.75 m, Tp 11.3 s, gamma 3.3, spreading s = 10; 6 runs per heading");
   CHECK(p_plot_title(summary, 0).find("long-crested") != std::string::npos);
+  CHECK(p_plot_title(summary, 0).find("; 0 to 6 runs per heading") != std::string::npos);  // heading 45 not run
 }
