@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "scheduler/student_t.hpp"
+
 namespace ctvsim::report {
 
 namespace {
@@ -59,8 +61,9 @@ std::vector<std::string> report_warnings(const ReportSummary& summary) {
     warnings.push_back(fmt::format(
         "{} case{} {} fewer than {} successful runs (smallest n = {}): with so few runs p10 and p90 are "
         "interpolated between the two most extreme values and the 95% interval of the mean is wide (Student t "
-        "factor above 2.26); read {} statistics as indicative.",
-        low, low == 1 ? "" : "s", low == 1 ? "has" : "have", kLowRunCount, smallest, low == 1 ? "its" : "their"));
+        "factor above {:.2f}); read {} statistics as indicative.",
+        low, low == 1 ? "" : "s", low == 1 ? "has" : "have", kLowRunCount, smallest,
+        scheduler::student_t_quantile(0.975, kLowRunCount - 1.0), low == 1 ? "its" : "their"));
   }
   return warnings;
 }

@@ -114,6 +114,7 @@ TEST_CASE("a case with fewer than kLowRunCount successful runs is flagged, with 
   const std::vector<std::string> warnings = report_warnings(summarise_report(input));
   REQUIRE(warnings.size() == 1);
   CHECK(contains(warnings[0], "6 cases have fewer than 10 successful runs (smallest n = 5)"));
+  CHECK(contains(warnings[0], "(Student t factor above 2.26)"));  // t(0.975, 9) = 2.262
   CHECK(kLowRunCount == 10);
 }
 
