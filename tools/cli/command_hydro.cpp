@@ -327,11 +327,11 @@ std::string vessel_flags_given(const HydroArgs& args) {
 
 // How the vessel file's roll damping entered the RAOs.
 struct RollDampingUsed {
-  double quadratic = 0.0;          // b2 of the file, N m s^2/rad^2
-  double linear = 0.0;             // b1 of the file, N m s/rad
-  double omega_rad_s = 0.0;        // frequency of the linearisation (the roll natural frequency)
-  double amplitude_deg = 0.0;      // roll amplitude of the linearisation
-  double equivalent = 0.0;         // b1 + 8 / (3 pi) omega X b2, N m s/rad, added to B44
+  double quadratic_N_m_s2_rad2 = 0.0;  // b2 of the file
+  double linear_N_m_s_rad = 0.0;        // b1 of the file
+  double omega_rad_s = 0.0;             // frequency of the linearisation (the roll natural frequency)
+  double amplitude_deg = 0.0;           // roll amplitude of the linearisation
+  double equivalent_N_m_s_rad = 0.0;    // b1 + 8 / (3 pi) omega X b2, added to B44
 };
 
 // The system of a vessel file: its mass about G, restoring overrides on BODY's hydrostatics, and its
@@ -342,6 +342,7 @@ hydro::RaoSystem vessel_system(const HydroArgs& args, const hydro::BodyHydro& bo
   site.water_density_kg_m3 = args.rho_kg_m3;
   if (args.g_m_s2) site.gravity_m_s2 = *args.g_m_s2;
   const engine::VesselSpec vessel = campaign::load_vessel_file(args.vessel, site);
+  constexpr int kRoll = static_cast<int>(engine::Dof::roll);
   hydro::RaoSystem sys;
   sys.mass = hydro::rigid_body_mass_matrix(vessel.mass.mass_kg, vessel.mass.cog_B_m, vessel.mass.inertia_G_kg_m2);
   const hydro::RestoringOverrides ov{vessel.restoring.K33_N_m, vessel.restoring.K44_N_m_rad,
@@ -351,30 +352,30 @@ hydro::RaoSystem vessel_system(const HydroArgs& args, const hydro::BodyHydro& bo
   for (int d = 0; d < 6; ++d) {
     const auto i = static_cast<std::size_t>(d);
     sys.extra_linear_damping(d, d) = vessel.damping.linear[i];
-    if (d != 3 && vessel.damping.quadratic[i] != 0.0) {
+    if (d != kRoll && vessel.damping.quadratic[i] != 0.0) {
       throw std::invalid_argument(fmt::format("--vessel {}: damping.quadratic.{} = {:g}: hydro rao linearises the roll's "
                                               "quadratic damping only", args.vessel, hydro::dof_name(d),
                                               vessel.damping.quadratic[i]));
     }
   }
-  roll.quadratic = vessel.damping.quadratic[3];
-  roll.linear = vessel.damping.linear[3];
+  roll.quadratic_N_m_s2_rad2 = vessel.damping.quadratic[kRoll];
+  roll.linear_N_m_s_rad = vessel.damping.linear[kRoll];
   roll.amplitude_deg = args.roll_amplitude_deg;
-  roll.equivalent = roll.linear;
-  if (roll.quadratic != 0.0) {
+  roll.equivalent_N_m_s_rad = roll.linear_N_m_s_rad;
+  if (roll.quadratic_N_m_s2_rad2 != 0.0) {
     hydro::DofMask free{false, false, false, false, false, false};
     for (int d : args.free_dofs) {
       if (d >= 1 && d <= 6) free[static_cast<std::size_t>(d - 1)] = true;
     }
     const auto wn = hydro::natural_frequencies(body, sys.mass, sys.restoring, free, sys.lock_point_m);
-    if (!free[3] || !wn[3]) {
+    if (!free[kRoll] || !wn[kRoll]) {
       throw std::invalid_argument(fmt::format("--vessel {}: the roll damping is quadratic and is linearised at the roll "
                                               "natural frequency, which {}", args.vessel,
-                                              free[3] ? "lies outside the database's frequencies" : "needs roll free (--free-dofs 4)"));
+                                              free[kRoll] ? "lies outside the database's frequencies" : "needs roll free (--free-dofs 4)"));
     }
-    roll.omega_rad_s = *wn[3];
-    roll.equivalent += hydro::equivalent_linear_damping(roll.quadratic, roll.omega_rad_s, roll.amplitude_deg * kPi / 180.0);
-    sys.extra_linear_damping(3, 3) = roll.equivalent;
+    roll.omega_rad_s = *wn[kRoll];
+    roll.equivalent_N_m_s_rad += hydro::equivalent_linear_damping(roll.quadratic_N_m_s2_rad2, roll.omega_rad_s, roll.amplitude_deg * kPi / 180.0);
+    sys.extra_linear_damping(kRoll, kRoll) = roll.equivalent_N_m_s_rad;
   }
   return sys;
 }
@@ -455,11 +456,11 @@ void run_rao(const HydroArgs& args) {
     j["lock_point_m"] = vector_json(sys.lock_point_m);
     if (roll) {
       j["vessel"] = {{"file", args.vessel},
-                     {"roll_damping", {{"linear_N_m_s_rad", roll->linear},
-                                       {"quadratic_N_m_s2_rad2", roll->quadratic},
-                                       {"linearised_at_omega_rad_s", roll->quadratic != 0.0 ? json(roll->omega_rad_s) : json(nullptr)},
-                                       {"linearised_at_amplitude_deg", roll->quadratic != 0.0 ? json(roll->amplitude_deg) : json(nullptr)},
-                                       {"equivalent_linear_N_m_s_rad", roll->equivalent}}}};
+                     {"roll_damping", {{"linear_N_m_s_rad", roll->linear_N_m_s_rad},
+                                       {"quadratic_N_m_s2_rad2", roll->quadratic_N_m_s2_rad2},
+                                       {"linearised_at_omega_rad_s", roll->quadratic_N_m_s2_rad2 != 0.0 ? json(roll->omega_rad_s) : json(nullptr)},
+                                       {"linearised_at_amplitude_deg", roll->quadratic_N_m_s2_rad2 != 0.0 ? json(roll->amplitude_deg) : json(nullptr)},
+                                       {"equivalent_linear_N_m_s_rad", roll->equivalent_N_m_s_rad}}}};
     }
     if (!several) {
       j["heading_deg"] = raos.front().heading_deg;
@@ -502,9 +503,9 @@ void run_rao(const HydroArgs& args) {
       }
     }
     std::fputs(out.c_str(), stdout);
-    if (roll && roll->quadratic != 0.0) {
-      std::fprintf(stderr, "roll damping %g N m s^2/rad^2 linearised at %.4f rad/s and %g deg: %g N m s/rad\n", roll->quadratic,
-                   roll->omega_rad_s, roll->amplitude_deg, roll->equivalent);
+    if (roll && roll->quadratic_N_m_s2_rad2 != 0.0) {
+      std::fprintf(stderr, "roll damping %g N m s^2/rad^2 linearised at %.4f rad/s and %g deg: %g N m s/rad\n", roll->quadratic_N_m_s2_rad2,
+                   roll->omega_rad_s, roll->amplitude_deg, roll->equivalent_N_m_s_rad);
     }
     for (int d = 0; d < 6; ++d) {
       const auto& w = wn[static_cast<std::size_t>(d)];
@@ -595,8 +596,9 @@ void add_hydro_command(CLI::App& app, int& exit_code) {
       "natural frequency omega and the amplitude X of --roll-amplitude-deg");
   vessel->check(CLI::ExistingFile);
   rao->add_option("--roll-amplitude-deg", rao_args.roll_amplitude_deg,
-                  "With --vessel: roll amplitude X of the damping linearisation, deg (default 3, the Carbon Trust roll limit)")
+                  "With --vessel: roll amplitude X of the damping linearisation, deg (default: the Carbon Trust roll limit)")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str()
       ->needs(vessel);
   rao->add_option("--mass-kg", rao_args.mass_kg, "Vessel mass, kg (or --vessel)")->check(CLI::PositiveNumber);
   rao->add_option("--cog-m", rao_args.cog_m, "Centre of gravity x,y,z in the body frame, m (or --vessel)")->delimiter(',')->expected(3);
