@@ -18,8 +18,9 @@ namespace ctvsim::report {
 engine::CriteriaSpec criteria_limits_from_json(const std::string& resolved_json);
 
 // The campaign, its cases and every run of database DB (opened read-only), a run whose criterion
-// is not a number set apart in corrupt_runs; throws store::StoreError when DB is missing, not a
-// ctvsim results database or of a newer schema.
+// is not a number set apart in corrupt_runs, with the Inputs the reports state
+// (campaign_inputs_from_json, the database's version, creation time and fingerprints); throws
+// store::StoreError when DB is missing, not a ctvsim results database or of a newer schema.
 ReportInput load_report_input(const std::filesystem::path& db);
 
 // The stored time series of run (CASE_ID, SEED) of DB, or nothing when none is stored.
