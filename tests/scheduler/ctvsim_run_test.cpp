@@ -242,6 +242,14 @@ TEST_CASE("ctvsim run in three shards (--shard, Slurm, Kubernetes) + ctvsim merg
     CHECK(dump_campaign_rows(dir / (how + "-merged.sqlite")) == dump_campaign_rows(single));
     CHECK(store::read_campaign(dir / (how + "-merged.sqlite")).cases.size() == 2);
   }
+  // The report of one shard's database lists the campaign's other cases as not run.
+  const auto report = dir / "report.json";
+  REQUIRE(wait_exit(spawn_process(CTVSIM_CLI, {"report", (dir / "flag0.sqlite").string(), "--format", "json"}, {},
+                                  report.string(), "/dev/null")) == 0);
+  const nlohmann::json j = nlohmann::json::parse(read_text(report));
+  REQUIRE(j["cases"].size() == 2);
+  CHECK_FALSE(j["cases"][0].value("not_run", false));
+  CHECK(j["cases"][1].value("not_run", false));
   // One database reopened for another shard gains that shard's cases and runs.
   const auto both = dir / "both.sqlite";
   CHECK(finished(ctvsim({"run", campaign.string(), "--db", both.string(), "--shard", "0/3", "--quiet"})));

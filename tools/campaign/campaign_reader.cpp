@@ -280,7 +280,12 @@ void check_wave_band(ObjectReader& campaign, const scheduler::Campaign& c, const
   const std::string source = c.vessel.hydro.prefix.generic_string();
   const std::string range = "[" + four_digits(database.omega_min_rad_s) + ", " +
                             four_digits(database.omega_max_rad_s) + "] rad/s of the database " + source;
-  const waves::RecordGrid grid = waves::make_record_grid(c.simulation.ramp_s + c.simulation.duration_s, c.simulation.dt_s);
+  waves::RecordGrid grid;
+  try {
+    grid = waves::make_record_grid(c.simulation.ramp_s + c.simulation.duration_s, c.simulation.dt_s);
+  } catch (const std::invalid_argument&) {
+    return;  // a record the engine cannot hold: the memory check reports it at dt_s
+  }
   const double d_omega = grid.d_omega_rad_s();
   for (std::size_t i = 0; i < c.sea_states.size(); ++i) {
     const engine::SeaStateSpec& sea = c.sea_states[i];

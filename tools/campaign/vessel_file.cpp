@@ -23,8 +23,8 @@ engine::VesselSpec load_vessel_file(const std::filesystem::path& path, const eng
   }
   FileContext context{file, path.parent_path(), path.parent_path(), &errors};
   ObjectReader reader(*document, "", context);
-  std::size_t database_frequencies = 0;
-  engine::VesselSpec vessel = read_vessel(reader, true, site, files, database_frequencies);
+  DatabaseExtent database;
+  engine::VesselSpec vessel = read_vessel(reader, true, site, files, database);
   vessel.source_file = path;
   if (!errors.empty()) {
     throw ValidationErrors(std::move(errors));

@@ -1,6 +1,9 @@
 // Reads the report's input from a results database.
 #include "tools/report/store_source.hpp"
 
+#include <algorithm>
+#include <limits>
+#include <set>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -40,6 +43,58 @@ engine::CriteriaSpec criteria_limits_from_json(const std::string& resolved_json)
   return limits;
 }
 
+namespace {
+
+// Returns the sea state SEA, an entry of the resolved campaign's "sea_states" (SI keys; "long_crested" or an
+// absent spreading_s means long-crested).
+engine::SeaStateSpec sea_state_from_json(const nlohmann::json& sea) {
+  engine::SeaStateSpec s;
+  const auto number = [&sea](const char* key, double fallback) {
+    return sea.contains(key) && sea[key].is_number() ? sea[key].get<double>() : fallback;
+  };
+  s.regular = sea.contains("height_m") || sea.contains("period_s");
+  s.hs_m = number("hs_m", 0.0);
+  s.tp_s = number("tp_s", 0.0);
+  s.gamma = number("gamma", s.gamma);
+  s.spreading_s = number("spreading_s", std::numeric_limits<double>::infinity());
+  s.height_m = number("height_m", 0.0);
+  s.period_s = number("period_s", 0.0);
+  return s;
+}
+
+// Adds to INPUT the cases of its resolved campaign (sea states x headings) that the database does
+// not list (a shard's database holds its slice's cases only), so that they show as not run.
+void add_cases_not_in_database(const std::string& resolved_json, ReportInput& input) {
+  const nlohmann::json campaign = nlohmann::json::parse(resolved_json, nullptr, false);
+  if (!campaign.is_object() || !campaign.contains("sea_states") || !campaign["sea_states"].is_array() ||
+      !campaign.contains("headings_deg") || !campaign["headings_deg"].is_array()) {
+    return;
+  }
+  const nlohmann::json& seas = campaign["sea_states"];
+  const nlohmann::json& headings = campaign["headings_deg"];
+  std::set<int> listed;
+  for (const ReportCase& c : input.cases) {
+    listed.insert(c.case_id);
+  }
+  for (std::size_t s = 0; s < seas.size(); ++s) {
+    for (std::size_t h = 0; h < headings.size(); ++h) {
+      const int case_id = static_cast<int>(s * headings.size() + h);
+      if (listed.count(case_id) != 0 || !seas[s].is_object() || !headings[h].is_number()) continue;
+      ReportCase rc;
+      rc.case_id = case_id;
+      rc.sea_state_index = static_cast<int>(s);
+      rc.heading_index = static_cast<int>(h);
+      rc.heading_deg = headings[h].get<double>();
+      rc.sea_state = sea_state_from_json(seas[s]);
+      input.cases.push_back(rc);
+    }
+  }
+  std::sort(input.cases.begin(), input.cases.end(),
+            [](const ReportCase& a, const ReportCase& b) { return a.case_id < b.case_id; });
+}
+
+}  // namespace
+
 ReportInput load_report_input(const std::filesystem::path& db) {
   const store::CampaignRecord campaign = store::read_campaign(db);
   ReportInput input;
@@ -66,6 +121,7 @@ ReportInput load_report_input(const std::filesystem::path& db) {
     rc.sea_state.period_s = c.period_s;
     input.cases.push_back(rc);
   }
+  add_cases_not_in_database(campaign.resolved_json, input);
   for (const store::StoredRun& r : store::read_runs(db)) {
     if (!r.corrupt_reason.empty()) {
       input.corrupt_runs.push_back(CorruptRun{r.case_id, r.key.run_seed, r.corrupt_reason});

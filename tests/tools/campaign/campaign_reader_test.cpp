@@ -361,7 +361,9 @@ TEST_CASE("rule: energy_cut within the band's range, so the band of every sea st
     check_single_error(with(campaign, "/waves/energy_cut", cut), "campaign.json", "/waves/energy_cut",
                        "[1e-10, 0.1]");
   }
-  check_valid(with(with(campaign, "/waves/energy_cut", 1e-10), "/simulation/dt_s", 0.001));
+  // The widest band (to 199 rad/s) reaches far beyond the fixture database: capped there, it is valid.
+  check_valid(with(with(with(campaign, "/waves/energy_cut", 1e-10), "/simulation/dt_s", 0.001),
+                   "/waves/cap_at_database", true));
 }
 
 TEST_CASE("rule: directions odd and at most 361, as the wave discretisation requires") {
@@ -382,9 +384,9 @@ TEST_CASE("rule: memory_s must give the retardation functions at least three sam
 
 TEST_CASE("rule: every sea state's wave components lie inside the database's frequencies (0.25 .. 12.6 rad/s)") {
   const Json campaign = read_fixture("campaign.json");
-  // energy_cut 1e-10 takes the band of Hs 1.75 m, Tp 11.3 s far above 6.28 rad/s: the error proposes
+  // energy_cut 1e-6 takes the band of Hs 1.75 m, Tp 11.3 s above 12.57 rad/s: the error proposes
   // the energy cut that fits and what the cap would leave out.
-  const Json wide = with(campaign, "/waves/energy_cut", 1e-10);
+  const Json wide = with(campaign, "/waves/energy_cut", 1e-6);
   const std::vector<ValidationError> errors = errors_of(wide);
   INFO("errors:\n" << all_text(errors));
   REQUIRE(errors.size() == 1);
@@ -398,7 +400,7 @@ TEST_CASE("rule: every sea state's wave components lie inside the database's fre
   REQUIRE(at != std::string::npos);
   const double proposed = std::stod(allowed.substr(at + proposal.size()));
   CAPTURE(proposed);
-  CHECK(proposed > 1e-10);
+  CHECK(proposed > 1e-6);
   CHECK(proposed < 1e-4);
   // Either way out is valid: the proposed cut, or the cap.
   check_valid(with(campaign, "/waves/energy_cut", proposed));

@@ -213,6 +213,7 @@ TEST_CASE("the WAMIT reference runs pass the database check") {
   campaign = without(campaign, "/vessel/hydro/drift_database");
   campaign = with(campaign, "/vessel/hydro/database", sphere.generic_string());
   campaign = with(campaign, "/vessel/free_dofs", {"surge", "sway", "heave", "roll", "pitch", "yaw"});
+  campaign = with(campaign, "/waves/cap_at_database", true);  // RM3's frequencies end at 5.2 rad/s
   // The Sphere run is for 50 m of water (its .out), RM3 for deep water.
   check_single_error(campaign, "campaign.json", "/vessel/hydro/database", "water depth 50 m");
   check_valid(with(campaign, "/site/water_depth_m", 50));

@@ -424,6 +424,8 @@ TEST_CASE("ctvsim report: a database in a read-only directory is reported, no fi
   CHECK(run_ctvsim("report ro/results.sqlite --plots ro/results.sqlite", dir).err.find(
             "an output never replaces an input") != std::string::npos);
   fs::permissions(dir / "ro", fs::perms::owner_all);
+  fs::remove_all(dir);
+}
 
 TEST_CASE("ctvsim report: a shard's database states its inputs, lists the case not run and warns of the missing runs") {
   const fs::path dir = make_temp_dir();

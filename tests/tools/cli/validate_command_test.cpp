@@ -257,3 +257,49 @@ TEST_CASE("validate and run agree on inputs validate once passed: both exit 2 na
     fs::remove_all(capture);
   }
 }
+
+TEST_CASE("validate checks the wave band against the database: the minimal campaign of docs/campaign.md at Tp 7 s") {
+  const fs::path work = make_temp_dir("band");
+  const fs::path capture = make_temp_dir("band-out");
+  const fs::path campaigns = fs::path(CTVSIM_SOURCE_DIR) / "campaigns";
+  // The campaign's text, with WAVES (a `, "waves": {...}` member, or nothing) appended.
+  const auto campaign_text = [&](const std::string& waves) {
+    return R"({"schema": "ctvsim.campaign/1", "seed": 7, "vessel": ")" + (campaigns / "vessels" / "ctv25.json").string() +
+           R"(", "landing": ")" + (campaigns / "landings" / "monopile6.json").string() +
+           R"(", "sea_states": [{"hs_m": 1.5, "tp_s": 7.0}], "headings_deg": [0], "runs_per_case": 50,
+           "simulation": {"duration_s": 120, "ramp_s": 20})" + waves + "}";
+  };
+  write_text(work / "c.json", campaign_text(""));
+  const Outcome refused = run_ctvsim("validate c.json", work, capture);
+  INFO(refused.err);
+  CHECK(refused.exit_code == 2);
+  CHECK(refused.err.find("c.json: /sea_states/0 = (Hs 1.5 m, Tp 7 s): must have its wave components") != std::string::npos);
+  CHECK(refused.err.find("inside [0.2, 4.3] rad/s of the database") != std::string::npos);
+  const std::string proposal = "waves.energy_cut >= ";
+  const auto at = refused.err.find(proposal);
+  REQUIRE(at != std::string::npos);
+  const std::string cut = refused.err.substr(at + proposal.size(), refused.err.find(' ', at + proposal.size()) - at -
+                                                                       proposal.size());
+  CAPTURE(cut);
+  const std::string left_out_words = "and leaves out ";
+  const auto left_at = refused.err.find(left_out_words);
+  REQUIRE(left_at != std::string::npos);
+  const double left_out = std::stod(refused.err.substr(left_at + left_out_words.size()));
+  CHECK(entries(work) == std::set<std::string>{"c.json"});
+  CHECK(run_ctvsim("run c.json --quiet", work, capture).exit_code == 2);
+  CHECK(entries(work) == std::set<std::string>{"c.json"});
+  // The cut the message proposes validates and runs; so does the cap, which records what it leaves out.
+  write_text(work / "c.json", campaign_text(R"(, "waves": {"energy_cut": )" + cut + "}"));
+  CHECK(run_ctvsim("validate c.json", work, capture).exit_code == 0);
+  CHECK(run_ctvsim("simulate c.json --heading 0 --seed 1", work, capture).exit_code == 0);
+  write_text(work / "c.json", campaign_text(R"(, "waves": {"cap_at_database": true})"));
+  CHECK(run_ctvsim("validate c.json", work, capture).exit_code == 0);
+  const Outcome capped = run_ctvsim("simulate c.json --heading 0 --seed 1", work, capture);
+  REQUIRE(capped.exit_code == 0);
+  // energy_cut_frequency: the cap's share above 4.3 rad/s plus at most energy_cut / 2 below the band.
+  const double recorded = nlohmann::json::parse(capped.out).at("criteria").at("energy_cut_frequency").get<double>();
+  CHECK(recorded >= left_out * 0.999);
+  CHECK(recorded <= left_out * 1.001 + 0.5e-4);
+  fs::remove_all(work);
+  fs::remove_all(capture);
+}
