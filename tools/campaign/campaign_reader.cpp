@@ -141,6 +141,9 @@ engine::WaveDiscretisationSpec read_waves(ObjectReader& campaign) {
   }
   waves.random_amplitudes = reader->boolean("random_amplitudes", waves.random_amplitudes);
   waves.cap_at_database = reader->boolean("cap_at_database", waves.cap_at_database);
+  // In the resolved campaign only when on: campaigns without the cap keep their fingerprint, so
+  // their databases resume.
+  if (!waves.cap_at_database) reader->resolved().erase("cap_at_database");
   reader.close();
   return waves;
 }

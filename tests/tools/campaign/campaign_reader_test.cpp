@@ -414,4 +414,18 @@ TEST_CASE("rule: every sea state's wave components lie inside the database's fre
                      "must have its frequency (0.2094 rad/s) inside [0.2513, 12.57] rad/s");
 }
 
+TEST_CASE("waves.cap_at_database false is the campaign as written: same resolved JSON, same fingerprint") {
+  const Json campaign = read_fixture("campaign.json");
+  const scheduler::Campaign plain = parse_fixture(campaign);
+  const scheduler::Campaign off = parse_fixture(with(campaign, "/waves/cap_at_database", false));
+  const scheduler::Campaign on = parse_fixture(with(campaign, "/waves/cap_at_database", true));
+  CHECK(off.resolved_json == plain.resolved_json);
+  CHECK(off.fingerprint == plain.fingerprint);
+  CHECK_FALSE(Json::parse(plain.resolved_json)["waves"].contains("cap_at_database"));
+  CHECK(Json::parse(on.resolved_json)["waves"]["cap_at_database"] == true);
+  CHECK(on.fingerprint != plain.fingerprint);
+  CHECK(on.waves.cap_at_database);
+  CHECK_FALSE(off.waves.cap_at_database);
+}
+
 }  // namespace ctvsim::campaign::test
