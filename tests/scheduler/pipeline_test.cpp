@@ -211,4 +211,38 @@ TEST_CASE("early stop: the kept runs are the same seed-ordered prefix for 1 and 
                   std::invalid_argument);
 }
 
+TEST_CASE("a job whose case cannot be run from its input (CaseInputError) is neither run nor stored; its message is kept once") {
+  const JobSpace space = make_space(1, 3, 4);
+  std::vector<engine::RunResult> results;
+  RunOptions options;
+  options.threads = 2;
+  // Heading 1's case is bad input; the other cases' jobs run as usual.
+  const auto job = [](const engine::JobKey& key) -> engine::RunResult {
+    if (key.heading_index == 1) {
+      throw CaseInputError("case 1 cannot be built");
+    }
+    return pure_job(key);
+  };
+  const auto summary = run_jobs(space, JobRange{0, space.job_count()}, {}, job,
+                                [&](engine::RunResult&& r) { results.push_back(std::move(r)); }, options);
+  CHECK(summary.not_run_bad_input == 4);
+  REQUIRE(summary.input_errors.size() == 1);
+  CHECK(summary.input_errors[0] == "case 1 cannot be built");
+  CHECK(summary.run == 8);
+  CHECK(results.size() == 8);
+  for (const auto& r : results) {
+    CHECK(r.key.heading_index != 1);
+  }
+  CHECK_FALSE(summary.interrupted);
+}
+
+TEST_CASE("--threads is bounded: 0 (every core) to 4 x the hardware threads") {
+  CHECK_NOTHROW(check_thread_count(0));
+  CHECK_NOTHROW(check_thread_count(max_worker_threads()));
+  CHECK_THROWS_WITH_AS(check_thread_count(max_worker_threads() + 1), doctest::Contains("allowed: 0 (every core) to"),
+                       std::invalid_argument);
+  CHECK_THROWS_AS(check_thread_count(-1), std::invalid_argument);
+  CHECK_THROWS_AS(check_thread_count(100000), std::invalid_argument);
+}
+
 }  // namespace ctvsim::scheduler

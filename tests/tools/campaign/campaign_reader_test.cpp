@@ -426,6 +426,10 @@ TEST_CASE("waves.cap_at_database false is the campaign as written: same resolved
   CHECK(on.fingerprint != plain.fingerprint);
   CHECK(on.waves.cap_at_database);
   CHECK_FALSE(off.waves.cap_at_database);
+  for (const Json& bad : {Json("yes"), Json(1), Json(nullptr)}) {
+    check_single_error(with(campaign, "/waves/cap_at_database", bad), "campaign.json", "/waves/cap_at_database",
+                       "must be true or false");
+  }
 }
 
 }  // namespace ctvsim::campaign::test
