@@ -4,6 +4,7 @@
 #include "store/sqlite_handle.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 
 #include <doctest/doctest.h>
@@ -36,7 +37,11 @@ constexpr uid_t kNobody = 65534;
 }  // namespace
 
 TEST_CASE("a database in a read-only directory is read without creating or changing any file") {
-  const auto dir = fresh_directory("sqlite-read-only");
+  // Under the system temporary directory (world-traversable), not the build tree, whose parents
+  // "nobody" below may not be allowed to enter.
+  std::string pattern = (std::filesystem::temp_directory_path() / "ctvsim-read-only-XXXXXX").string();
+  REQUIRE(::mkdtemp(pattern.data()) != nullptr);
+  const std::filesystem::path dir = pattern;
   const auto db = dir / "r.sqlite";
   const auto campaign = make_campaign("fp-a", 1, 2, 3, SeriesPolicy::all);
   write_every_run(db, campaign, true);
@@ -58,6 +63,7 @@ TEST_CASE("a database in a read-only directory is read without creating or chang
     REQUIRE(child >= 0);
     if (child == 0) {
       if (::setgid(kNobody) != 0 || ::setuid(kNobody) != 0) ::_exit(3);
+      if (::access(dir.c_str(), R_OK | X_OK) != 0) ::_exit(5);  // the directory must be readable to it
       if (::access(dir.c_str(), W_OK) == 0) ::_exit(4);  // the directory must really be read-only to it
       try {
         ::_exit(read_runs(db).size() == 6 && read_series(db, 0, 1).has_value() ? 0 : 1);
@@ -72,6 +78,7 @@ TEST_CASE("a database in a read-only directory is read without creating or chang
     CHECK(listing(dir) == std::vector<std::string>{"r.sqlite"});
   }
   std::filesystem::permissions(dir, std::filesystem::perms::owner_all);
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("a refused input leaves no -wal or -shm file behind") {
