@@ -67,8 +67,6 @@ std::shared_ptr<const engine::Model> CaseModels::model(std::size_t case_index) {
       entry->model = std::make_shared<const engine::Model>(engine::build_model(
           case_inputs(campaign_, static_cast<int>(case_index / headings), static_cast<int>(case_index % headings)),
           &radiation_cache_));
-      const std::lock_guard lock(mutex_);
-      ++built_;
     } catch (const std::exception& e) {
       entry->error = e.what();
     }
@@ -77,11 +75,6 @@ std::shared_ptr<const engine::Model> CaseModels::model(std::size_t case_index) {
     throw ModelBuildError(describe_case(campaign_, case_index), entry->error);
   }
   return entry->model;
-}
-
-std::size_t CaseModels::built() const {
-  const std::lock_guard lock(mutex_);
-  return built_;
 }
 
 std::string describe_case(const Campaign& campaign, std::size_t case_index) {

@@ -42,17 +42,13 @@ class CaseModels {
   //   case throws it again), std::invalid_argument for a case that is not in the campaign.
   std::shared_ptr<const engine::Model> model(std::size_t case_index);
 
-  // Returns how many Models have been built so far.
-  std::size_t built() const;
-
  private:
   struct Entry;
   const Campaign& campaign_;
   const std::size_t keep_;
   engine::RadiationCache radiation_cache_;  // a vessel's radiation fit, shared by all its cases
-  mutable std::mutex mutex_;
+  std::mutex mutex_;
   std::map<std::size_t, std::shared_ptr<Entry>> entries_;  // by case index; the keep_ largest indices
-  std::size_t built_ = 0;
 };
 
 // Describes case CASE_INDEX of CAMPAIGN for messages: "case 3 (sea state 2: Hs 1.5 m, Tp 9 s; heading 90 deg)".
